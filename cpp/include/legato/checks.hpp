@@ -1,0 +1,71 @@
+// Input checks shared by the core's public methods. They allocate only when they throw.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <string>
+
+#include "legato/errors.hpp"
+
+namespace legato::detail {
+
+template <typename Derived>
+void check_size(const Eigen::DenseBase<Derived>& v, Eigen::Index expected, const char* what) {
+  if (v.size() != expected) {
+    throw DimensionError(std::string(what) + " must have " + std::to_string(expected) +
+                         " entries, got " + std::to_string(v.size()));
+  }
+}
+
+template <typename Derived>
+void check_shape(const Eigen::DenseBase<Derived>& m, Eigen::Index rows, Eigen::Index cols,
+                 const char* what) {
+  if (m.rows() != rows || m.cols() != cols) {
+    throw DimensionError(std::string(what) + " must be " + std::to_string(rows) + "x" +
+                         std::to_string(cols) + ", got " + std::to_string(m.rows()) + "x" +
+                         std::to_string(m.cols()));
+  }
+}
+
+template <typename Derived>
+void check_finite(const Eigen::DenseBase<Derived>& v, const char* what) {
+  if (!v.derived().allFinite()) {
+    Eigen::Index i = 0;
+    for (; i < v.size(); ++i) {
+      if (!std::isfinite(v.derived().data()[i])) break;
+    }
+    throw NonFiniteError(std::string(what) + " must be finite, got a NaN or infinite value at index " +
+                         std::to_string(i));
+  }
+}
+
+template <typename Derived>
+void check_vector(const Eigen::DenseBase<Derived>& v, Eigen::Index expected, const char* what) {
+  check_size(v, expected, what);
+  check_finite(v, what);
+}
+
+/// Gains: finite and >= 0 (strictly > 0 when `strict`).
+template <typename Derived>
+void check_gain(const Eigen::DenseBase<Derived>& v, Eigen::Index expected, const char* what,
+                bool strict) {
+  check_vector(v, expected, what);
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    const double g = v.derived()(i);
+    if (strict ? !(g > 0.0) : !(g >= 0.0)) {
+      throw InvalidParameterError(std::string(what) + " must be " +
+                                  (strict ? "positive" : "non-negative") +
+                                  " (a positive definite diagonal gain), got " + std::to_string(g) +
+                                  " at index " + std::to_string(i));
+    }
+  }
+}
+
+inline void check_positive(double value, const char* what) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw InvalidParameterError(std::string(what) + " must be a finite value > 0, got " +
+                                std::to_string(value));
+  }
+}
+
+}  // namespace legato::detail

@@ -1,0 +1,49 @@
+// Which feet are in stance and the parameters of each contact: friction, terrain normal and
+// force bounds (Eq. 10, 11, Table 2; Sec. 4.2). Shared by the contact tasks and the constraints.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace legato {
+
+struct ContactParameters {
+  double friction = 0.8;  ///< friction coefficient mu [-], > 0
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< terrain normal in W, unit
+  Eigen::Vector3d force_min = Eigen::Vector3d(-1000.0, -1000.0, 20.0);  ///< stance bounds [N], W
+  Eigen::Vector3d force_max = Eigen::Vector3d(1000.0, 1000.0, 1000.0);   ///< stance bounds [N], W
+};
+
+class ContactSet {
+ public:
+  explicit ContactSet(int n_feet);
+
+  int size() const { return static_cast<int>(params_.size()); }
+
+  /// A swing foot keeps its rows in the QP with force bounds of zero (Sec. 4.2).
+  void set_stance(int foot, bool in_stance);
+  bool in_stance(int foot) const { return stance_[foot]; }
+  int n_stance() const;
+
+  void set_friction(int foot, double mu);          ///< throws InvalidParameterError if mu <= 0
+  void set_normal(int foot, const Eigen::Vector3d& normal_world);  ///< normalized; non-zero
+  void set_force_bounds(int foot, const Eigen::Vector3d& force_min, const Eigen::Vector3d& force_max);
+  /// Time-varying upper bound on the normal force for smooth loading and unloading [N]
+  /// (Focchi et al. 2017): the stance bounds are scaled so that fz <= value; the lower normal
+  /// bound drops to min(force_min.z, value). Infinity restores the stance bounds.
+  void set_normal_force_limit(int foot, double value);
+  double normal_force_limit(int foot) const { return limit_[foot]; }
+
+  const ContactParameters& parameters(int foot) const { return params_[foot]; }
+
+  /// Effective box bounds for this tick: stance bounds (with the normal force limit) or zero.
+  void effective_bounds(int foot, Eigen::Vector3d& lower, Eigen::Vector3d& upper) const;
+
+ private:
+  void check_foot(int foot) const;
+  std::vector<ContactParameters> params_;
+  std::vector<bool> stance_;
+  std::vector<double> limit_;
+};
+
+}  // namespace legato

@@ -1,0 +1,215 @@
+// Pinocchio is included only here, so the rest of the core compiles fast and its headers stay
+// free of Pinocchio's.
+#include "legato/robot_model.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/jacobian.hpp>
+#include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/model.hpp>
+#include <pinocchio/algorithm/rnea.hpp>
+#include <pinocchio/multibody/data.hpp>
+#include <pinocchio/multibody/model.hpp>
+#include <pinocchio/parsers/urdf.hpp>
+#include <sstream>
+
+#include "legato/checks.hpp"
+#include "legato/errors.hpp"
+
+namespace legato {
+
+struct RobotModel::Impl {
+  pinocchio::Model model;
+  std::unique_ptr<pinocchio::Data> data;
+  std::vector<pinocchio::FrameIndex> foot_frame_ids;
+  std::vector<std::string> joint_names;
+  std::vector<std::string> foot_names;
+  Vector lower, upper, effort;
+  Vector a_zero;
+  double mass = 0.0;
+};
+
+
+RobotModel::RobotModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) { allocate(); }
+RobotModel::~RobotModel() = default;
+
+static void build_checks(const pinocchio::Model& model, const std::vector<std::string>& feet,
+                         RobotModel::Impl& impl) {
+  if (model.njoints < 2 || model.joints[1].shortname() != "JointModelFreeFlyer") {
+    throw ModelError("the model must have a free-flyer root joint");
+  }
+  if (model.nq != model.nv + 1) {
+    throw ModelError("every actuated joint must have one degree of freedom (revolute or "
+                     "prismatic); this URDF has nq = " + std::to_string(model.nq) +
+                     " and nv = " + std::to_string(model.nv) +
+                     " (continuous or multi-DoF joints are not supported)");
+  }
+  if (feet.empty()) throw ModelError("at least one foot frame is needed, got none");
+  for (const auto& name : feet) {
+    if (!model.existFrame(name)) {
+      std::string known;
+      for (const auto& f : model.frames) {
+        if (f.type == pinocchio::BODY || f.type == pinocchio::FIXED_JOINT) {
+          known += (known.empty() ? "" : ", ") + f.name;
+        }
+      }
+      throw UnknownNameError("foot frame '" + name + "' is not in the model; frames are: " + known);
+    }
+    impl.foot_frame_ids.push_back(model.getFrameId(name));
+  }
+  for (pinocchio::JointIndex j = 2; j < static_cast<pinocchio::JointIndex>(model.njoints); ++j) {
+    impl.joint_names.push_back(model.names[j]);
+  }
+  impl.foot_names = feet;
+  const int n = model.nv - 6;
+  impl.lower = model.lowerPositionLimit.tail(n);
+  impl.upper = model.upperPositionLimit.tail(n);
+  impl.effort = model.effortLimit.tail(n);
+  impl.a_zero = Vector::Zero(model.nv);
+  double mass = 0.0;
+  for (const auto& inertia : model.inertias) mass += inertia.mass();
+  impl.mass = mass;
+}
+
+std::shared_ptr<RobotModel> RobotModel::from_urdf_string(const std::string& urdf_xml,
+                                                         const std::vector<std::string>& feet) {
+  auto impl = std::make_unique<Impl>();
+  try {
+    pinocchio::urdf::buildModelFromXML(urdf_xml, pinocchio::JointModelFreeFlyer(), impl->model);
+  } catch (const std::exception& e) {
+    throw ModelError(std::string("cannot build a model from the URDF: ") + e.what());
+  }
+  build_checks(impl->model, feet, *impl);
+  impl->data = std::make_unique<pinocchio::Data>(impl->model);
+  return std::shared_ptr<RobotModel>(new RobotModel(std::move(impl)));
+}
+
+std::shared_ptr<RobotModel> RobotModel::from_urdf_file(const std::string& urdf_path,
+                                                       const std::vector<std::string>& feet) {
+  std::ifstream file(urdf_path);
+  if (!file) throw ModelError("cannot read the URDF file '" + urdf_path + "'");
+  std::stringstream text;
+  text << file.rdbuf();
+  return from_urdf_string(text.str(), feet);
+}
+
+void RobotModel::allocate() {
+  const int nv = impl_->model.nv;
+  const int nf = n_feet();
+  q_ = pinocchio::neutral(impl_->model);
+  v_ = Vector::Zero(nv);
+  h_ = Vector::Zero(nv);
+  M_ = Matrix::Zero(nv, nv);
+  foot_jac_ = Matrix::Zero(3 * nf, nv);
+  base_rot_jac_ = Matrix::Zero(3, nv);
+  foot_pos_world_ = Matrix3X::Zero(3, nf);
+  foot_drift_ = Matrix3X::Zero(3, nf);
+  jac6_ = Matrix::Zero(6, nv);
+}
+
+int RobotModel::nq() const { return impl_->model.nq; }
+int RobotModel::nv() const { return impl_->model.nv; }
+int RobotModel::n_joints() const { return impl_->model.nv - 6; }
+int RobotModel::n_feet() const { return static_cast<int>(impl_->foot_frame_ids.size()); }
+const std::vector<std::string>& RobotModel::joint_names() const { return impl_->joint_names; }
+const std::vector<std::string>& RobotModel::foot_names() const { return impl_->foot_names; }
+double RobotModel::total_mass() const { return impl_->mass; }
+double RobotModel::gravity() const { return impl_->model.gravity.linear().norm(); }
+const Vector& RobotModel::joint_position_lower() const { return impl_->lower; }
+const Vector& RobotModel::joint_position_upper() const { return impl_->upper; }
+const Vector& RobotModel::joint_torque_limit() const { return impl_->effort; }
+
+int RobotModel::joint_index(const std::string& name) const {
+  const auto& names = impl_->joint_names;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<int>(i);
+  }
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw UnknownNameError("unknown joint '" + name + "'; joints are: " + known);
+}
+
+int RobotModel::foot_index(const std::string& name) const {
+  const auto& names = impl_->foot_names;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<int>(i);
+  }
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw UnknownNameError("unknown foot '" + name + "'; feet are: " + known);
+}
+
+void RobotModel::update(const Eigen::Ref<const Eigen::Vector4d>& quat,
+                        const Eigen::Ref<const Eigen::Vector3d>& omega,
+                        const Eigen::Ref<const Vector>& q_joints,
+                        const Eigen::Ref<const Vector>& v_joints) {
+  detail::check_finite(quat, "quat_base_to_world");
+  const double norm = quat.norm();
+  if (!(norm > 1e-6)) {
+    throw InvalidParameterError("quat_base_to_world must be a non-zero quaternion (x, y, z, w), got norm " +
+                                std::to_string(norm));
+  }
+  detail::check_finite(omega, "omega_base_local");
+  detail::check_vector(q_joints, n_joints(), "q_joints");
+  detail::check_vector(v_joints, n_joints(), "v_joints");
+  update_unchecked(quat, omega, q_joints, v_joints);
+}
+
+void RobotModel::update_unchecked(const Eigen::Ref<const Eigen::Vector4d>& quat,
+                                  const Eigen::Ref<const Eigen::Vector3d>& omega,
+                                  const Eigen::Ref<const Vector>& q_joints,
+                                  const Eigen::Ref<const Vector>& v_joints) {
+  const auto& model = impl_->model;
+  auto& data = *impl_->data;
+  const int n = n_joints();
+  // Sec. 2.4.1: the base position and linear velocity are zero; only the IMU enters.
+  q_.head<3>().setZero();
+  q_.segment<4>(3) = quat / quat.norm();
+  q_.tail(n) = q_joints;
+  v_.head<3>().setZero();
+  v_.segment<3>(3) = omega;
+  v_.tail(n) = v_joints;
+  omega_local_ = omega;
+
+  // Second-order kinematics with zero acceleration: data.a gives the drift terms J̇ v.
+  pinocchio::forwardKinematics(model, data, q_, v_, impl_->a_zero);
+  pinocchio::updateFramePlacements(model, data);
+  pinocchio::computeJointJacobians(model, data);
+  R_wb_ = data.oMi[1].rotation();
+  yaw_ = std::atan2(R_wb_(1, 0), R_wb_(0, 0));
+  const double c = std::cos(yaw_), s = std::sin(yaw_);
+  R_wh_ << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+
+  for (int i = 0; i < n_feet(); ++i) {
+    const auto fid = impl_->foot_frame_ids[i];
+    foot_pos_world_.col(i) = data.oMf[fid].translation();
+    jac6_.setZero();
+    pinocchio::getFrameJacobian(model, data, fid, pinocchio::LOCAL_WORLD_ALIGNED, jac6_);
+    foot_jac_.middleRows(3 * i, 3) = jac6_.topRows<3>();
+    foot_drift_.col(i) =
+        pinocchio::getFrameClassicalAcceleration(model, data, fid, pinocchio::LOCAL_WORLD_ALIGNED)
+            .linear();
+  }
+  jac6_.setZero();
+  pinocchio::getJointJacobian(model, data, 1, pinocchio::LOCAL_WORLD_ALIGNED, jac6_);
+  base_rot_jac_ = jac6_.bottomRows<3>();
+  base_rot_drift_ = pinocchio::getAcceleration(model, data, 1, pinocchio::LOCAL_WORLD_ALIGNED).angular();
+
+  pinocchio::crba(model, data, q_, pinocchio::Convention::WORLD);
+  M_.triangularView<Eigen::Upper>() = data.M.triangularView<Eigen::Upper>();
+  M_.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>();
+  h_ = pinocchio::nonLinearEffects(model, data, q_, v_);
+  updated_ = true;
+}
+
+void RobotModel::inverse_dynamics(const Eigen::Ref<const Vector>& a,
+                                  const Eigen::Ref<const Vector>& forces,
+                                  Eigen::Ref<Vector> tau) const {
+  tau.noalias() = M_ * a;
+  tau += h_;
+  tau.noalias() -= foot_jac_.transpose() * forces;
+}
+
+}  // namespace legato

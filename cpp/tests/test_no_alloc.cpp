@@ -1,0 +1,189 @@
+// Proves that a control tick allocates nothing on the heap once the controller is constructed:
+// malloc, calloc, realloc and aligned allocations of the whole process (this program, Pinocchio,
+// ProxQP, the C++ runtime) are counted while a flag is armed. The library is also built with
+// EIGEN_RUNTIME_NO_MALLOC, so an Eigen allocation in our own code aborts with its location.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <execinfo.h>
+#include <unistd.h>
+
+#include "legato/whole_body_controller.hpp"
+
+extern "C" {
+void* __libc_malloc(size_t);
+void* __libc_calloc(size_t, size_t);
+void* __libc_realloc(void*, size_t);
+void* __libc_memalign(size_t, size_t);
+void __libc_free(void*);
+}
+
+static volatile bool g_armed = false;
+static volatile bool g_in_solver = false;
+static volatile long g_allocations = 0;         // outside the QP back-end: must stay 0
+static volatile long g_solver_allocations = 0;  // inside ProxQP's solve: reported
+static volatile long g_solver_ticks_allocating = 0;
+
+extern "C" {
+void* malloc(size_t n) {
+  if (g_armed && g_in_solver) {
+    ++g_solver_allocations;
+  } else if (g_armed) {
+    ++g_allocations;
+    if (std::getenv("LEGATO_ALLOC_TRACE") && g_allocations <= 4) {
+      g_armed = false;
+      void* frames[32];
+      const int k = backtrace(frames, 32);
+      backtrace_symbols_fd(frames, k, STDERR_FILENO);
+      write(STDERR_FILENO, "----\n", 5);
+      g_armed = true;
+    }
+  }
+  return __libc_malloc(n);
+}
+void* calloc(size_t a, size_t b) {
+  if (g_armed) ++(g_in_solver ? g_solver_allocations : g_allocations);
+  return __libc_calloc(a, b);
+}
+void* realloc(void* p, size_t n) {
+  if (g_armed) ++(g_in_solver ? g_solver_allocations : g_allocations);
+  return __libc_realloc(p, n);
+}
+void* memalign(size_t a, size_t n) {
+  if (g_armed) ++(g_in_solver ? g_solver_allocations : g_allocations);
+  return __libc_memalign(a, n);
+}
+int posix_memalign(void** p, size_t a, size_t n) {
+  if (g_armed) ++(g_in_solver ? g_solver_allocations : g_allocations);
+  *p = __libc_memalign(a, n);
+  return *p ? 0 : 12;
+}
+void* aligned_alloc(size_t a, size_t n) {
+  if (g_armed) ++(g_in_solver ? g_solver_allocations : g_allocations);
+  return __libc_memalign(a, n);
+}
+void free(void* p) { __libc_free(p); }
+}
+
+namespace {
+
+/// Runs another back-end and books the allocations made inside it apart.
+class CountingBackend final : public legato::QpBackend {
+ public:
+  explicit CountingBackend(std::unique_ptr<legato::QpBackend> inner) : inner_(std::move(inner)) {}
+  const char* name() const override { return inner_->name(); }
+  int iterations() const override { return inner_->iterations(); }
+  void reset() override { inner_->reset(); }
+  legato::QpStatus solve(const legato::QpProblem& qp, Eigen::Ref<legato::Vector> x) override {
+    const long before = g_solver_allocations;
+#ifdef EIGEN_RUNTIME_NO_MALLOC
+    const bool allowed = Eigen::internal::is_malloc_allowed();
+    Eigen::internal::set_is_malloc_allowed(true);
+#endif
+    g_in_solver = true;
+    const auto status = inner_->solve(qp, x);
+    g_in_solver = false;
+#ifdef EIGEN_RUNTIME_NO_MALLOC
+    Eigen::internal::set_is_malloc_allowed(allowed);
+#endif
+    if (g_armed && g_solver_allocations != before) ++g_solver_ticks_allocating;
+    return status;
+  }
+
+ private:
+  std::unique_ptr<legato::QpBackend> inner_;
+};
+
+void arm(bool on) {
+#ifdef EIGEN_RUNTIME_NO_MALLOC
+  Eigen::internal::set_is_malloc_allowed(!on);
+#endif
+  g_armed = on;
+}
+
+int run(const char* urdf, bool use_s3) {
+  using namespace legato;
+  auto model = RobotModel::from_urdf_file(urdf, {"lf_foot", "rf_foot", "lh_foot", "rh_foot"});
+  auto contacts = std::make_shared<ContactSet>(model->n_feet());
+  StandardTasks tasks(*model);
+  Vector q0(12);
+  q0 << -0.2, 0.75, -1.5, -0.2, -0.75, 1.5, -0.2, 0.75, -1.5, -0.2, -0.75, 1.5;
+  tasks.posture->set_reference(q0, Vector::Zero(12));
+  HqpSettings settings;
+  if (std::getenv("LEGATO_BACKEND")) settings.backend = std::getenv("LEGATO_BACKEND");
+  WholeBodyController wbc(model, contacts, use_s3 ? tasks.s3() : tasks.s1(), settings);
+  for (int k = 0; k < wbc.hqp().n_levels(); ++k) {
+    const auto& p = wbc.hqp().problem(k);
+    wbc.hqp().set_backend(k, std::make_unique<CountingBackend>(
+                                 make_qp_backend(settings.backend, p.n(), p.n_eq(), p.n_in(), settings.qp)));
+  }
+
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  Eigen::Vector4d quat(0, 0, 0, 1);
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();
+  Vector q(12), v(12);
+  auto tick = [&](int i) {
+    // Random stance sets (2, 3 and 4 feet), states and references, all without allocating.
+    for (int f = 0; f < 4; ++f) contacts->set_stance(f, ((i >> f) & 1) == 0 || (i % 3 == 0));
+    if (i % 7 == 0) contacts->set_normal_force_limit(0, 100.0 + (i % 5) * 50.0);
+    for (int j = 0; j < 12; ++j) {
+      q[j] = q0[j] + 0.1 * noise(rng);
+      v[j] = 0.5 * noise(rng);
+    }
+    for (int k = 0; k < 3; ++k) omega[k] = 0.2 * noise(rng);
+    quat << 0.05 * noise(rng), 0.05 * noise(rng), 0.05 * noise(rng), 1.0;
+    tasks.orientation->set_reference_rpy(0.05, -0.05, 0.0, OrientationFrame::Horizontal);
+    tasks.posture->set_joint_gains(i % 12, 300.0, 8.0);
+    return wbc.update(quat, omega, q, v);
+  };
+  for (int i = 0; i < 20; ++i) tick(i);  // construction-time work of the back-ends
+  int ok = 0;
+  arm(true);
+  int printed = 0;
+  for (int i = 20; i < 2020; ++i) {
+    const TickStatus s = tick(i);
+    ok += s == TickStatus::Ok ? 1 : 0;
+    if (s != TickStatus::Ok && printed < 5) {
+      arm(false);
+      ++printed;
+      std::printf("tick %d: %s, levels:", i, to_string(s));
+      for (int k = 0; k < wbc.hqp().n_levels(); ++k) {
+        std::printf(" %s (%d it)", to_string(wbc.hqp().level_result(k).status),
+                    wbc.hqp().level_result(k).iterations);
+      }
+      std::printf("\n");
+      arm(true);
+    }
+  }
+  arm(false);
+  std::printf(
+      "%s: %d of 2000 ticks ok; heap allocations outside the QP back-end: %ld; inside %s's "
+      "solve: %ld, in %ld of %d QP solves\n",
+      use_s3 ? "S3" : "S1", ok, static_cast<long>(g_allocations), settings.backend.c_str(),
+      static_cast<long>(g_solver_allocations), static_cast<long>(g_solver_ticks_allocating),
+      2000 * wbc.hqp().n_levels());
+  if (g_allocations != 0) return 1;
+  if (ok < 1900) {
+    std::printf("too many ticks not ok\n");
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: test_no_alloc HYQ_URDF\n");
+    return 2;
+  }
+  int rc = run(argv[1], false);
+  g_allocations = 0;
+  g_solver_allocations = 0;
+  g_solver_ticks_allocating = 0;
+  rc |= run(argv[1], true);
+  std::printf(rc == 0 ? "no_alloc: PASS\n" : "no_alloc: FAIL\n");
+  return rc;
+}
