@@ -1,0 +1,98 @@
+"""Robot profiles: a data file per robot (URDF source, feet, nominal posture, limits, gains).
+
+Profiles live beside this file as TOML; :func:`load_profile` reads one by name or path and
+:func:`load_robot` builds the :class:`legato.RobotModel` it describes. URDFs come from the
+``example-robot-data`` wheel, never copied into Legato.
+"""
+from __future__ import annotations
+
+import dataclasses
+import sys
+import tomllib
+from pathlib import Path
+
+import numpy as np
+
+from legato._core import RobotModel
+from legato.errors import ModelError, UnknownNameError
+
+_HERE = Path(__file__).parent
+
+__all__ = ["RobotProfile", "available_robots", "load_profile", "load_robot", "robots_dir"]
+
+
+def robots_dir() -> Path:
+    """Folder of example-robot-data's robots (inside site-packages/cmeel.prefix)."""
+    for entry in sys.path:
+        candidate = Path(entry) / "cmeel.prefix" / "share" / "example-robot-data" / "robots"
+        if candidate.is_dir():
+            return candidate
+    raise ModelError(
+        "example-robot-data's robots were not found on sys.path; install them with "
+        "`pip install example-robot-data`"
+    )
+
+
+@dataclasses.dataclass(frozen=True)
+class RobotProfile:
+    name: str
+    urdf: Path
+    feet: list[str]
+    joints: list[str]
+    nominal_posture: np.ndarray  #: [rad], in the model's joint order
+    base_height: float  #: [m]
+    torque_limit: float  #: [N m]
+    joint_acceleration_limit: float  #: [rad/s^2]
+    friction: float
+    gains: dict
+
+
+def available_robots() -> list[str]:
+    return sorted(p.stem for p in _HERE.glob("*.toml"))
+
+
+def load_profile(name_or_path: str | Path) -> RobotProfile:
+    path = Path(name_or_path)
+    if not path.suffix:
+        path = _HERE / f"{name_or_path}.toml"
+    if not path.is_file():
+        raise UnknownNameError(
+            f"unknown robot {str(name_or_path)!r}; known robots are {available_robots()} "
+            "(or give the path of a profile file)"
+        )
+    data = tomllib.loads(path.read_text())
+    urdf = Path(data["urdf_path"])
+    if "urdf_package" in data:
+        urdf = robots_dir() / data["urdf_package"] / urdf
+    posture = np.asarray(data["nominal_posture"], dtype=float)
+    if posture.shape != (len(data["joints"]),):
+        raise ModelError(
+            f"profile {path.name}: nominal_posture must have {len(data['joints'])} entries, "
+            f"got {posture.size}"
+        )
+    return RobotProfile(
+        name=data["name"],
+        urdf=urdf,
+        feet=list(data["feet"]),
+        joints=list(data["joints"]),
+        nominal_posture=posture,
+        base_height=float(data["base_height"]),
+        torque_limit=float(data["torque_limit"]),
+        joint_acceleration_limit=float(data["joint_acceleration_limit"]),
+        friction=float(data["friction"]),
+        gains=dict(data.get("gains", {})),
+    )
+
+
+def load_robot(name_or_profile: str | RobotProfile) -> tuple[RobotModel, RobotProfile]:
+    """The model and profile of a robot; the posture is reordered to the model's joint order."""
+    profile = (
+        name_or_profile if isinstance(name_or_profile, RobotProfile) else load_profile(name_or_profile)
+    )
+    model = RobotModel.from_urdf_file(str(profile.urdf), profile.feet)
+    index = {name: i for i, name in enumerate(profile.joints)}
+    missing = [j for j in model.joint_names if j not in index]
+    if missing:
+        raise UnknownNameError(f"profile {profile.name}: joints {missing} of the URDF are not listed")
+    posture = np.array([profile.nominal_posture[index[j]] for j in model.joint_names])
+    return model, dataclasses.replace(profile, nominal_posture=posture, joints=list(model.joint_names))
