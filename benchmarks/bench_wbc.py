@@ -1,0 +1,13 @@
+"""Prints median, p99 and max time per WBC tick for S1 and S3 (HyQ, random stance states).
+
+    python benchmarks/bench_wbc.py [--states 3000]     (same as `legato bench wbc`)
+"""
+import argparse
+
+from legato.bench import bench_wbc, print_bench
+
+if __name__ == "__main__":
+    p = argparse.ArgumentParser()
+    p.add_argument("--states", type=int, default=3000)
+    args = p.parse_args()
+    print_bench(bench_wbc(args.states))

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Legato's demo on a fresh machine: installs into a virtual environment, then runs `legato demo`
+# (HyQ standing: one whole-body solve per stack, with forces, torques and solve times).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+VENV=${LEGATO_VENV:-.venv}
+if [ ! -x "$VENV/bin/python" ]; then
+  python3 -m venv "$VENV"
+fi
+. "$VENV/bin/activate"
+python -m pip install -q --upgrade pip
+python -m pip install -q .
+legato demo "$@"

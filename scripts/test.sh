@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Legato's test suite on a fresh machine: virtual environment, `pip install .[test]` (compiles the
+# C++ core and the bindings), a plain-CMake build of the C++ core with the allocation test and the
+# C++ example, then ctest and pytest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+VENV=${LEGATO_VENV:-.venv}
+if [ ! -x "$VENV/bin/python" ]; then
+  python3 -m venv "$VENV"
+fi
+. "$VENV/bin/activate"
+python -m pip install -q --upgrade pip
+python -m pip install -q ".[test]"
+
+# The C++ core from plain CMake, as a C++ program on a robot uses it (no Python involved at run time).
+PREFIX=$(python -m cmeel cmake)
+HYQ_URDF="$PREFIX/share/example-robot-data/robots/hyq_description/robots/hyq_no_sensors.urdf"
+python -m pip install -q cmeel-eigen cmeel-urdfdom-headers cmeel-cereal cmeel-simde cmake ninja
+cmake -S . -B _build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release -DLEGATO_BUILD_TESTS=ON \
+  -DLEGATO_NO_MALLOC_CHECK=ON -DCMAKE_PREFIX_PATH="$PREFIX" -DLEGATO_HYQ_URDF="$HYQ_URDF" >/dev/null
+cmake --build _build/cpp -j 2
+LD_LIBRARY_PATH="$PREFIX/lib:${LD_LIBRARY_PATH:-}" ctest --test-dir _build/cpp --output-on-failure
+
+python -m pytest -q tests "$@"
