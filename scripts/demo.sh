@@ -3,11 +3,6 @@
 # (HyQ standing: one whole-body solve per stack, with forces, torques and solve times).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-VENV=${LEGATO_VENV:-.venv}
-if [ ! -x "$VENV/bin/python" ]; then
-  python3 -m venv "$VENV"
-fi
-. "$VENV/bin/activate"
-python -m pip install -q --upgrade pip
+. scripts/_venv.sh
 python -m pip install -q .
 legato demo "$@"

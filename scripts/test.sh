@@ -4,12 +4,7 @@
 # C++ example, then ctest and pytest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-VENV=${LEGATO_VENV:-.venv}
-if [ ! -x "$VENV/bin/python" ]; then
-  python3 -m venv "$VENV"
-fi
-. "$VENV/bin/activate"
-python -m pip install -q --upgrade pip
+. scripts/_venv.sh
 python -m pip install -q ".[test]"
 
 # The C++ core from plain CMake, as a C++ program on a robot uses it (no Python involved at run time).

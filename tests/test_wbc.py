@@ -266,8 +266,7 @@ def test_failed_qp_keeps_last_good_torques():
     ctrl = legato.make_controller("hyq", stack="S1")
     stand(ctrl)
     good = ctrl.wbc.torques.copy()
-    # Infeasible: every foot in stance must push at least 2000 N down, more than Eq. 4 allows
-    # at rest? No: the base may accelerate. Make it infeasible with crossed user bounds instead.
+    # Infeasible: a user equality asks one force component to be 100 N and 200 N at once.
     layout = legato.VariableLayout.of(ctrl.model)
     bad = legato.LinearConstraint(layout, legato.Constraint.Type.EQUALITY, 2, "contradiction")
     C = np.zeros((2, layout.nx))

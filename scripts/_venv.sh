@@ -1,0 +1,7 @@
+# Sourced by demo.sh and test.sh: creates (once) and activates the virtual environment.
+VENV=${LEGATO_VENV:-.venv}
+if [ ! -x "$VENV/bin/python" ]; then
+  python3 -m venv "$VENV"
+fi
+. "$VENV/bin/activate"
+python -m pip install -q --upgrade pip
