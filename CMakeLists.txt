@@ -48,7 +48,9 @@ add_library(legato_core
   cpp/src/tasks.cpp
   cpp/src/constraints.cpp
   cpp/src/stack.cpp
+  cpp/src/qp_backend.cpp
   cpp/src/qp_backend_proxqp.cpp
+  cpp/src/qp_backend_active_set.cpp
   cpp/src/hierarchical_qp.cpp
   cpp/src/whole_body_controller.cpp)
 add_library(legato::legato_core ALIAS legato_core)

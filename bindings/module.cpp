@@ -245,6 +245,27 @@ NB_MODULE(_core, m) {
       .def_ro("iterations", &LevelResult::iterations)
       .def_ro("cost", &LevelResult::cost);
   m.def("available_qp_backends", &available_qp_backends);
+  m.def(
+      "solve_qp",
+      [](const RowMatrix& H, const Vector& g, const RowMatrix& A, const Vector& b, const RowMatrix& C,
+         const Vector& l, const Vector& u, const Vector& lb, const Vector& ub,
+         const std::string& backend, const QpSettings& settings) {
+        const int n = static_cast<int>(g.size());
+        if (H.rows() != n || H.cols() != n || A.cols() != n || C.cols() != n || b.size() != A.rows() ||
+            l.size() != C.rows() || u.size() != C.rows() || lb.size() != n || ub.size() != n) {
+          throw DimensionError("solve_qp: H must be n x n, A m_eq x n, C m_in x n, with matching "
+                               "b, l, u and bounds of size n = " + std::to_string(n));
+        }
+        QpProblem p(n, static_cast<int>(A.rows()), static_cast<int>(C.rows()));
+        p.H = H; p.g = g; p.A = A; p.b = b; p.C = C; p.l = l; p.u = u; p.lb = lb; p.ub = ub;
+        auto solver = make_qp_backend(backend, p.n(), p.n_eq(), p.n_in(), settings);
+        Vector x = Vector::Zero(n);
+        const QpStatus status = solver->solve(p, x);
+        return std::make_pair(status, x);
+      },
+      "H"_a, "g"_a, "A"_a, "b"_a, "C"_a, "l"_a, "u"_a, "lb"_a, "ub"_a, "backend"_a = "activeset",
+      "settings"_a = QpSettings(),
+      "Solves one QP with a back-end: min 1/2 x'Hx + g'x s.t. Ax = b, l <= Cx <= u, lb <= x <= ub.");
 
   nb::enum_<TickStatus>(m, "TickStatus")
       .value("OK", TickStatus::Ok)

@@ -66,9 +66,10 @@ def qp_by_daqp(problem):
     return qpsolvers.solve_qp(H, g, G[keep], h[keep], np.array(problem.A), np.array(problem.b), lb, ub, solver="daqp")
 
 
+@pytest.mark.parametrize("backend", ["activeset", "proxqp"])
 @pytest.mark.parametrize("stack", ["S1", "S3"])
-def test_same_qp_by_an_independent_solver(stack):
-    ctrl = legato.make_controller("hyq", stack=stack)
+def test_same_qp_by_an_independent_solver(stack, backend):
+    ctrl = legato.make_controller("hyq", stack=stack, backend=backend)
     rng = np.random.default_rng(3)
     checked = 0
     for trial in range(20):
@@ -282,10 +283,20 @@ def test_failed_qp_keeps_last_good_torques():
     assert np.all(np.isfinite(good))
 
 
+def test_active_set_backend_agrees_with_proxqp():
+    a = legato.make_controller("hyq", stack="S3", backend="proxqp")
+    b = legato.make_controller("hyq", stack="S3", backend="activeset")
+    for c in (a, b):
+        c.contacts.set_stance(0, False)
+        c.tasks.orientation.set_reference_rpy(0.05, 0.0, 0.0)
+    assert stand(a) == TickStatus.OK and stand(b) == TickStatus.OK
+    np.testing.assert_allclose(a.wbc.torques, b.wbc.torques, atol=1e-2)
+
+
 def test_qpoases_backend_agrees_with_proxqp():
     if "qpoases" not in legato.available_qp_backends():
         pytest.skip("this build has no qpOASES")
-    a = legato.make_controller("hyq", stack="S3")
+    a = legato.make_controller("hyq", stack="S3", backend="proxqp")
     b = legato.make_controller("hyq", stack="S3", backend="qpoases")
     a.contacts.set_stance(2, False)
     b.contacts.set_stance(2, False)

@@ -1,34 +1,9 @@
 #include <proxsuite/proxqp/dense/dense.hpp>
 #include <vector>
 
-#include "legato/errors.hpp"
 #include "legato/qp_backend.hpp"
 
 namespace legato {
-
-const char* to_string(QpStatus status) {
-  switch (status) {
-    case QpStatus::Solved: return "solved";
-    case QpStatus::MaxIterations: return "max_iterations";
-    case QpStatus::PrimalInfeasible: return "primal_infeasible";
-    case QpStatus::DualInfeasible: return "dual_infeasible";
-    case QpStatus::NonFinite: return "non_finite";
-    case QpStatus::Failed: return "failed";
-    case QpStatus::NotRun: return "not_run";
-  }
-  return "unknown";
-}
-
-QpProblem::QpProblem(int n, int n_eq, int n_in)
-    : H(RowMatrix::Zero(n, n)),
-      g(Vector::Zero(n)),
-      A(RowMatrix::Zero(n_eq, n)),
-      b(Vector::Zero(n_eq)),
-      C(RowMatrix::Zero(n_in, n)),
-      l(Vector::Zero(n_in)),
-      u(Vector::Zero(n_in)),
-      lb(Vector::Zero(n)),
-      ub(Vector::Zero(n)) {}
 
 namespace {
 
@@ -114,27 +89,8 @@ class ProxQpBackend final : public QpBackend {
 
 }  // namespace
 
-#ifdef LEGATO_WITH_QPOASES
-std::unique_ptr<QpBackend> make_qpoases_backend(int n, int n_eq, int n_in, const QpSettings& s);
-#endif
-
-std::vector<std::string> available_qp_backends() {
-#ifdef LEGATO_WITH_QPOASES
-  return {"proxqp", "qpoases"};
-#else
-  return {"proxqp"};
-#endif
-}
-
-std::unique_ptr<QpBackend> make_qp_backend(const std::string& name, int n, int n_eq, int n_in,
-                                           const QpSettings& settings) {
-  if (name == "proxqp") return std::make_unique<ProxQpBackend>(n, n_eq, n_in, settings);
-#ifdef LEGATO_WITH_QPOASES
-  if (name == "qpoases") return make_qpoases_backend(n, n_eq, n_in, settings);
-#endif
-  std::string known;
-  for (const auto& b : available_qp_backends()) known += (known.empty() ? "" : ", ") + b;
-  throw InvalidParameterError("unknown QP back-end '" + name + "'; this build has: " + known);
+std::unique_ptr<QpBackend> make_proxqp_backend(int n, int n_eq, int n_in, const QpSettings& s) {
+  return std::make_unique<ProxQpBackend>(n, n_eq, n_in, s);
 }
 
 }  // namespace legato

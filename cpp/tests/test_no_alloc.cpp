@@ -27,11 +27,10 @@ static volatile long g_solver_ticks_allocating = 0;
 
 extern "C" {
 void* malloc(size_t n) {
-  if (g_armed && g_in_solver) {
-    ++g_solver_allocations;
-  } else if (g_armed) {
-    ++g_allocations;
-    if (std::getenv("LEGATO_ALLOC_TRACE") && g_allocations <= 4) {
+  if (g_armed) {
+    ++(g_in_solver ? g_solver_allocations : g_allocations);
+    if (std::getenv("LEGATO_ALLOC_TRACE") && g_allocations + g_solver_allocations <= 3) {
+      // Where the first allocations come from (debugging aid).
       g_armed = false;
       void* frames[32];
       const int k = backtrace(frames, 32);
@@ -165,6 +164,8 @@ int run(const char* urdf, bool use_s3) {
       static_cast<long>(g_solver_allocations), static_cast<long>(g_solver_ticks_allocating),
       2000 * wbc.hqp().n_levels());
   if (g_allocations != 0) return 1;
+  // Legato's own back-end (the default) allocates nothing either; ProxQP's are only reported.
+  if (settings.backend == "activeset" && g_solver_allocations != 0) return 1;
   if (ok < 1900) {
     std::printf("too many ticks not ok\n");
     return 1;

@@ -8,7 +8,7 @@ from legato._core import (  # noqa: F401
     FrictionConeConstraint, HqpSettings, JointAccelerationBounds, Level, LinearConstraint,
     LinearTask, OrientationFrame, OrientationTask, PosturalGainMode, PosturalTask, QpSettings,
     QpStatus, RobotModel, Stack, Task, Term, TickStatus, TorqueLimitsConstraint, VariableLayout,
-    WholeBodyController, available_qp_backends, orientation_error_world,
+    WholeBodyController, available_qp_backends, orientation_error_world, solve_qp,
 )
 from legato import stack  # noqa: F401  (installs the composition operators)
 from legato.controller import Controller, StandardTasks, make_controller, s1, s3  # noqa: F401

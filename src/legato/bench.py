@@ -9,11 +9,11 @@ import legato
 from legato import TickStatus
 
 
-def bench_wbc(n_states: int = 3000, robot: str = "hyq", seed: int = 0) -> dict:
+def bench_wbc(n_states: int = 3000, robot: str = "hyq", seed: int = 0, backend: str = "activeset") -> dict:
     rng = np.random.default_rng(seed)
     results = {}
     for stack in ("S1", "S3"):
-        ctrl = legato.make_controller(robot, stack=stack)
+        ctrl = legato.make_controller(robot, stack=stack, backend=backend)
         q0 = ctrl.profile.nominal_posture
         stances = [rng.permutation(4)[: rng.integers(2, 5)] for _ in range(n_states)]
         rows = []
@@ -34,6 +34,7 @@ def bench_wbc(n_states: int = 3000, robot: str = "hyq", seed: int = 0) -> dict:
             rows.append(((t1 - t0) * 1e6, t.model_update_us, t.tasks_us + t.qp_build_us, t.qp_solve_us))
         a = np.array(rows[50:])  # skip warm-up
         results[stack] = dict(
+            backend=backend,
             ok=ok, n=n_states,
             total=np.percentile(a[:, 0], [50, 99, 100]),
             model=np.percentile(a[:, 1], [50, 99, 100]),
@@ -47,7 +48,7 @@ def print_bench(results: dict) -> None:
     for stack, r in results.items():
         tot, mod, bld, sol = r["total"], r["model"], r["build"], r["solve"]
         print(
-            f"{stack} tick (from Python) median {tot[0]:.1f} us, p99 {tot[1]:.1f} us, max {tot[2]:.1f} us | "
+            f"{stack} [{r['backend']}] tick (from Python) median {tot[0]:.1f} us, p99 {tot[1]:.1f} us, max {tot[2]:.1f} us | "
             f"model median {mod[0]:.1f} us | tasks+QP build median {bld[0]:.1f} us | "
             f"QP solve median {sol[0]:.1f} us, p99 {sol[1]:.1f} us | {r['ok']}/{r['n']} ticks ok"
         )

@@ -102,7 +102,7 @@ class Controller:
 def make_controller(
     robot: str | RobotProfile = "hyq",
     stack: str = "S1",
-    backend: str = "proxqp",
+    backend: str = "activeset",
     regularization: float = 1e-6,
     force_regularization: float = 1e-6,
     s1_weights=S1_WEIGHTS,

@@ -16,7 +16,7 @@ namespace legato {
 struct HqpSettings {
   double regularization = 1e-6;        ///< eta on qdd (Eq. 13 second term, Table 2)
   double force_regularization = 1e-6;  ///< eta on F, mandatory (> 0)
-  std::string backend = "proxqp";      ///< "proxqp" or "qpoases"
+  std::string backend = "activeset";   ///< "activeset" (Legato's own), "proxqp" or "qpoases"
   QpSettings qp;
 };
 

@@ -1,6 +1,7 @@
 // One QP back-end interface for the cascade:
 //   minimize 1/2 x^T H x + g^T x  s.t.  A x = b,  l <= C x <= u,  lb <= x <= ub.
-// ProxQP (dense) is the default; qpOASES (the paper's solver) is the second.
+// "activeset" (Legato's own dual active-set solver, qp_backend_active_set.cpp) is the default;
+// ProxQP (dense) and qpOASES (the paper's solver) are the others.
 #pragma once
 
 #include <Eigen/Core>
@@ -60,7 +61,7 @@ class QpBackend {
   virtual void reset() = 0;
 };
 
-/// "proxqp" or "qpoases"; throws InvalidParameterError for another name or a back-end that this
+/// "activeset", "proxqp" or "qpoases"; throws InvalidParameterError for another name or a back-end that this
 /// build lacks.
 std::unique_ptr<QpBackend> make_qp_backend(const std::string& name, int n, int n_eq, int n_in,
                                            const QpSettings& settings);
