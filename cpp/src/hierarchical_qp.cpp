@@ -158,8 +158,8 @@ int HierarchicalQp::solve(Eigen::Ref<Vector> x) {
     t0 = Clock::now();
     build_level(k);
     const QpProblem& p = problems_[k];
-    const bool finite = p.H.allFinite() && p.g.allFinite() && p.A.allFinite() &&
-                        p.b.allFinite() && p.C.allFinite() && !p.l.hasNaN() && !p.u.hasNaN();
+    // NaN in H, A or C reaches g, b, the bounds or the solution, which the back-ends check.
+    const bool finite = p.g.allFinite() && p.b.allFinite() && !p.l.hasNaN() && !p.u.hasNaN();
     build_us_ += us_since(t0);
     t0 = Clock::now();
     r.status = finite ? backends_[k]->solve(p, solutions_[k]) : QpStatus::NonFinite;

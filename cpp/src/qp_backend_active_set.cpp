@@ -54,6 +54,10 @@ class ActiveSetBackend final : public QpBackend {
         ws_(Vector::Zero(n)),
         basic_(n, 0),
         nonbasic_(n, 0),
+        yidx_(n, -1),
+        uj_(2 * n, 0),
+        usg_(Vector::Zero(2 * n)),
+        bu_(Vector::Zero(2 * n)),
         G_(Matrix::Zero(n, n)),
         a_(Vector::Zero(n)),
         J_(Matrix::Zero(n, n)),
@@ -102,6 +106,7 @@ class ActiveSetBackend final : public QpBackend {
     }
     // One-sided constraints n^T y >= b in the reduced variables; general rows C Z = C_N - C_B K.
     m_ = 0;
+    mu_ = 0;
     infeasible_rows_ = false;
     if (n_in_ > 0) {
       for (int j = 0; j < nz; ++j) CZ_.col(j) = p.C.col(nonbasic_[j]);
@@ -119,8 +124,8 @@ class ActiveSetBackend final : public QpBackend {
     if (infeasible_rows_) return QpStatus::PrimalInfeasible;
     if (nz == 0) {
       // Fully determined by the equalities: only check feasibility.
-      for (int i = 0; i < m_; ++i) {
-        if (bn_[i] > feas_tol(i)) return QpStatus::PrimalInfeasible;
+      for (int c = 0; c < m_ + mu_; ++c) {
+        if (bound(c) > feas_tol(c)) return QpStatus::PrimalInfeasible;
       }
       x = xp_;
       return QpStatus::Solved;
@@ -134,7 +139,7 @@ class ActiveSetBackend final : public QpBackend {
   }
 
  private:
-  double feas_tol(int i) const { return 1e-9 * (1.0 + std::abs(bn_[i])); }
+  double feas_tol(int c) const { return 1e-9 * (1.0 + std::abs(bound(c))); }
 
   // x = x_p + Z y spans the solutions of A x = b with the fixed variables (lb = ub) at their
   // value. A full-pivoting LU of the equality rows picks `rank` basic variables x_B; the free
@@ -142,6 +147,7 @@ class ActiveSetBackend final : public QpBackend {
   // Z = [-U11^-1 U12; I] on (B, N). Cheaper than an orthonormal basis, and as good for a QP.
   bool eliminate_equalities(const QpProblem& p) {
     for (int i = 0; i < n_; ++i) fixed_[i] = p.lb[i] == p.ub[i];
+    for (int i = 0; i < n_; ++i) yidx_[i] = -1;
     for (int i = 0; i < n_; ++i) xfix_[i] = fixed_[i] ? p.lb[i] : 0.0;
     int rank = 0;
     if (n_eq_ > 0) {
@@ -197,6 +203,7 @@ class ActiveSetBackend final : public QpBackend {
           K_(i, nz_) = w_[i];
         }
         nonbasic_[nz_] = j;
+        yidx_[j] = nz_;
         ++nz_;
       }
     } else {
@@ -208,6 +215,7 @@ class ActiveSetBackend final : public QpBackend {
         auto z = Q_.col(nz_);
         z.setZero();
         z[j] = 1.0;
+        yidx_[j] = nz_;
         nonbasic_[nz_++] = j;
       }
     }
@@ -238,10 +246,26 @@ class ActiveSetBackend final : public QpBackend {
     }
   }
 
-  // Bound on variable i: its row of Z (never zero for a free variable).
+  // Bound on variable i. A non-basic variable is one coordinate of y (x_i = xp_i + y_j): its
+  // rows are kept as unit rows, whose slack and J^T n cost O(1) and O(nz) instead of O(nz) and
+  // O(nz^2). A basic variable's row of Z is dense.
   void add_unit_row(int i, double lo, double hi) {
     const int nz = nz_;
     const bool has_lo = lo > -kNoBound, has_hi = hi < kNoBound;
+    const int j = yidx_[i];
+    if (j >= 0) {
+      if (has_lo) {
+        uj_[mu_] = j;
+        usg_[mu_] = 1.0;
+        bu_[mu_++] = lo - xp_[i];
+      }
+      if (has_hi) {
+        uj_[mu_] = j;
+        usg_[mu_] = -1.0;
+        bu_[mu_++] = xp_[i] - hi;
+      }
+      return;
+    }
     if (has_lo) {
       N_.row(m_).head(nz) = Q_.row(i).head(nz);
       bn_[m_++] = lo - xp_[i];
@@ -250,6 +274,12 @@ class ActiveSetBackend final : public QpBackend {
       N_.row(m_).head(nz) = -Q_.row(i).head(nz);
       bn_[m_++] = xp_[i] - hi;
     }
+  }
+
+  // Constraint c of the reduced problem: dense rows [0, m_), then unit rows.
+  double bound(int c) const { return c < m_ ? bn_[c] : bu_[c - m_]; }
+  double row_dot(int c, const Vector& v) const {
+    return c < m_ ? N_.row(c).head(nz_).dot(v.head(nz_)) : usg_[c - m_] * v[uj_[c - m_]];
   }
 
   // Rotation (c, s) with [c s; -s c] [a; b] = [h; 0].
@@ -284,8 +314,9 @@ class ActiveSetBackend final : public QpBackend {
     tmp_.head(nz).noalias() = J_.topLeftCorner(nz, nz).transpose() * a_.head(nz);
     y_.head(nz).noalias() = -J_.topLeftCorner(nz, nz) * tmp_.head(nz);
     int q = 0;
-    for (int i = 0; i < m_; ++i) is_active_[i] = 0;
-    const int max_iter = std::max(settings_.max_iter, 10 * (m_ + nz));
+    const int m_all = m_ + mu_;
+    for (int i = 0; i < m_all; ++i) is_active_[i] = 0;
+    const int max_iter = std::max(settings_.max_iter, 10 * (m_all + nz));
     auto Jq = [&]() { return J_.topLeftCorner(nz, nz); };
 
     while (true) {
@@ -294,7 +325,8 @@ class ActiveSetBackend final : public QpBackend {
       double worst = 0.0;
       slack_.head(m_).noalias() = N_.topLeftCorner(m_, nz) * y_.head(nz);
       slack_.head(m_) -= bn_.head(m_);
-      for (int i = 0; i < m_; ++i) {
+      for (int k = 0; k < mu_; ++k) slack_[m_ + k] = usg_[k] * y_[uj_[k]] - bu_[k];
+      for (int i = 0; i < m_all; ++i) {
         if (is_active_[i]) continue;
         const double s = slack_[i];
         if (s < -feas_tol(i) && s < worst) {
@@ -307,8 +339,11 @@ class ActiveSetBackend final : public QpBackend {
       // Step 2: move until p is satisfied (full step) or an active constraint must go.
       while (true) {
         if (++iterations_ > max_iter) return QpStatus::MaxIterations;
-        const auto np = N_.row(p).head(nz).transpose();
-        d_.head(nz).noalias() = Jq().transpose() * np;
+        if (p < m_) {
+          d_.head(nz).noalias() = Jq().transpose() * N_.row(p).head(nz).transpose();
+        } else {
+          d_.head(nz) = usg_[p - m_] * J_.row(uj_[p - m_]).head(nz).transpose();
+        }
         zdir_.head(nz).noalias() = J_.block(0, q, nz, nz - q) * d_.segment(q, nz - q);
         for (int i = q - 1; i >= 0; --i) {  // r = R^-1 d_1
           double s = d_[i];
@@ -323,15 +358,15 @@ class ActiveSetBackend final : public QpBackend {
             l = j;
           }
         }
-        const double zn = zdir_.head(nz).dot(np);
-        const double sp = np.dot(y_.head(nz)) - bn_[p];
+        const double zn = row_dot(p, zdir_);
+        const double sp = row_dot(p, y_) - bound(p);
         const double t2 = (zdir_.head(nz).squaredNorm() > 1e-28 && zn > 0.0) ? -sp / zn : kInf;
         const double t = std::min(t1, t2);
         if (t == kInf) {
           // n_p depends on the active normals and no dual step helps: infeasible, unless the
           // violation is at the level of the rounding left by the elimination (a degenerate
           // vertex shared with a higher level); then p is set aside for this solve.
-          if (sp > -1e-6 * (1.0 + std::abs(bn_[p]))) {
+          if (sp > -1e-6 * (1.0 + std::abs(bound(p)))) {
             is_active_[p] = 2;
             break;
           }
@@ -341,7 +376,8 @@ class ActiveSetBackend final : public QpBackend {
         u_p += t;
         if (t2 < kInf) y_.head(nz) += t * zdir_.head(nz);
         if (t == t2) {
-          // Add p: rotate d's tail into d_q, so that J^T n_p = [R(:, q); 0].
+          // Add p: rotate d's tail into d_q, so that J^T n_p = [R(:, q); 0]. (Givens: fewer
+          // instructions than one Householder reflection at these sizes, measured.)
           for (int j = nz - 1; j > q; --j) {
             double c, s, h;
             givens(d_[j - 1], d_[j], c, s, h);
@@ -389,14 +425,15 @@ class ActiveSetBackend final : public QpBackend {
   Vector w_, xp_;
   Matrix HZ_, HB_, HZB_, K_, CZ_, CB_;
   Vector cx_, ws_;
-  std::vector<int> basic_, nonbasic_;
+  std::vector<int> basic_, nonbasic_, yidx_, uj_;
+  Vector usg_, bu_;
   Matrix G_;
   Vector a_;
   Matrix J_, R_, N_;
   Vector bn_, y_, d_, zdir_, r_, u_, tmp_;
   std::vector<int> active_;
   std::vector<char> is_active_;
-  int nz_ = 0, rank_ = 0, m_ = 0, iterations_ = 0;
+  int nz_ = 0, rank_ = 0, m_ = 0, mu_ = 0, iterations_ = 0;
   bool infeasible_rows_ = false;
 };
 
