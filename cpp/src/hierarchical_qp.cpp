@@ -52,7 +52,9 @@ HierarchicalQp::HierarchicalQp(const VariableLayout& layout, Stack stack, const 
     level_rows_.push_back(rows);
     Aw_.emplace_back(Matrix::Zero(rows, nx));
     bw_.emplace_back(Vector::Zero(rows));
-    problems_.emplace_back(nx, n_eq_c_ + prior_rows, n_in_);
+    problems_.emplace_back(nx, n_eq_c_ + prior_rows, n_in_, rows);
+    problems_.back().has_least_squares = true;
+    hessian_formed_.push_back(0);
     backends_.push_back(make_qp_backend(s.backend, nx, n_eq_c_ + prior_rows, n_in_, s.qp));
     results_.emplace_back();
     solutions_.emplace_back(Vector::Zero(nx));
@@ -116,13 +118,28 @@ void HierarchicalQp::build_common() {
   }
 }
 
+const QpProblem& HierarchicalQp::problem(int k) const {
+  QpProblem& p = problems_.at(k);
+  if (!hessian_formed_[k]) {
+    p.form_hessian();
+    hessian_formed_[k] = 1;
+  }
+  return p;
+}
+
 void HierarchicalQp::build_level(int k) {
   QpProblem& p = problems_[k];
-  const Matrix& A = Aw_[k];
-  // Cost ||A x - b||^2 + x^T diag(reg) x  ->  1/2 x^T H x + g^T x with H = A^T A + diag(reg).
-  p.H.noalias() = A.transpose() * A;
-  p.H.diagonal() += reg_;
-  p.g.noalias() = -A.transpose() * bw_[k];
+  // Cost ||A x - b||^2 + x^T diag(reg) x, in least-squares form; H and g only when the
+  // back-end reads them.
+  p.F = Aw_[k];
+  p.f = bw_[k];
+  p.reg = reg_;
+  if (backends_[k]->needs_hessian()) {
+    p.form_hessian();
+    hessian_formed_[k] = 1;
+  } else {
+    hessian_formed_[k] = 0;
+  }
   p.A.topRows(n_eq_c_) = eq_C_;
   p.b.head(n_eq_c_) = eq_d_;
   int row = n_eq_c_;
@@ -159,7 +176,7 @@ int HierarchicalQp::solve(Eigen::Ref<Vector> x) {
     build_level(k);
     const QpProblem& p = problems_[k];
     // NaN in H, A or C reaches g, b, the bounds or the solution, which the back-ends check.
-    const bool finite = p.g.allFinite() && p.b.allFinite() && !p.l.hasNaN() && !p.u.hasNaN();
+    const bool finite = p.f.allFinite() && p.b.allFinite() && !p.l.hasNaN() && !p.u.hasNaN();
     build_us_ += us_since(t0);
     t0 = Clock::now();
     r.status = finite ? backends_[k]->solve(p, solutions_[k]) : QpStatus::NonFinite;

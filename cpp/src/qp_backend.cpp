@@ -18,7 +18,7 @@ const char* to_string(QpStatus status) {
   return "unknown";
 }
 
-QpProblem::QpProblem(int n, int n_eq, int n_in)
+QpProblem::QpProblem(int n, int n_eq, int n_in, int n_ls)
     : H(RowMatrix::Zero(n, n)),
       g(Vector::Zero(n)),
       A(RowMatrix::Zero(n_eq, n)),
@@ -27,7 +27,17 @@ QpProblem::QpProblem(int n, int n_eq, int n_in)
       l(Vector::Zero(n_in)),
       u(Vector::Zero(n_in)),
       lb(Vector::Zero(n)),
-      ub(Vector::Zero(n)) {}
+      ub(Vector::Zero(n)),
+      F(RowMatrix::Zero(n_ls, n)),
+      f(Vector::Zero(n_ls)),
+      reg(Vector::Zero(n)) {}
+
+void QpProblem::form_hessian() {
+  // Cost ||F x - f||^2 + x^T diag(reg) x  ->  1/2 x^T H x + g^T x.
+  H.noalias() = F.transpose() * F;
+  H.diagonal() += reg;
+  g.noalias() = -F.transpose() * f;
+}
 
 std::unique_ptr<QpBackend> make_active_set_backend(int n, int n_eq, int n_in, const QpSettings& s);
 std::unique_ptr<QpBackend> make_proxqp_backend(int n, int n_eq, int n_in, const QpSettings& s);

@@ -49,9 +49,12 @@ class ActiveSetBackend final : public QpBackend {
         HZB_(Matrix::Zero(n, n)),
         K_(Matrix::Zero(n, n)),
         CZ_(Matrix::Zero(n_in, n)),
+        FZ_(Matrix::Zero(n, n)),
+        FB_(Matrix::Zero(n, n)),
         CB_(Matrix::Zero(n_in, n)),
         cx_(Vector::Zero(n_in)),
         ws_(Vector::Zero(n)),
+        res_(Vector::Zero(n)),
         basic_(n, 0),
         nonbasic_(n, 0),
         yidx_(n, -1),
@@ -78,6 +81,7 @@ class ActiveSetBackend final : public QpBackend {
   const char* name() const override { return "activeset"; }
   int iterations() const override { return iterations_; }
   void reset() override {}
+  bool needs_hessian() const override { return false; }
 
   QpStatus solve(const QpProblem& p, Eigen::Ref<Vector> x) override {
     iterations_ = 0;
@@ -85,24 +89,10 @@ class ActiveSetBackend final : public QpBackend {
     const int nz = nz_;
     const auto Z = Q_.leftCols(nz);
     const int r = rank_;
-    // Reduced cost, using Z's structure (identity on N, -K on B): H Z = H_N - H_B K and
-    // Z^T (H Z) = (H Z)_N - K^T (H Z)_B.  H is symmetric, so its columns are its rows.
-    for (int j = 0; j < nz; ++j) HZ_.col(j) = p.H.row(nonbasic_[j]).transpose();
-    if (r > 0) {
-      for (int i = 0; i < r; ++i) HB_.col(i) = p.H.row(basic_[i]).transpose();
-      HZ_.leftCols(nz).noalias() -= HB_.leftCols(r) * K_.topLeftCorner(r, nz);
-    }
-    for (int j = 0; j < nz; ++j) G_.row(j).head(nz) = HZ_.row(nonbasic_[j]).head(nz);
-    tmp_.noalias() = p.H * xp_;
-    tmp_ += p.g;
-    for (int j = 0; j < nz; ++j) a_[j] = tmp_[nonbasic_[j]];
-    if (r > 0) {
-      for (int i = 0; i < r; ++i) {
-        HZB_.row(i).head(nz) = HZ_.row(basic_[i]).head(nz);
-        ws_[i] = tmp_[basic_[i]];
-      }
-      G_.topLeftCorner(nz, nz).noalias() -= K_.topLeftCorner(r, nz).transpose() * HZB_.topLeftCorner(r, nz);
-      a_.head(nz).noalias() -= K_.topLeftCorner(r, nz).transpose() * ws_.head(r);
+    if (p.has_least_squares) {
+      reduced_cost_least_squares(p);
+    } else {
+      reduced_cost_hessian(p);
     }
     // One-sided constraints n^T y >= b in the reduced variables; general rows C Z = C_N - C_B K.
     m_ = 0;
@@ -139,6 +129,67 @@ class ActiveSetBackend final : public QpBackend {
   }
 
  private:
+  // Reduced cost from H, using Z's structure (identity on N, -K on B): H Z = H_N - H_B K and
+  // Z^T (H Z) = (H Z)_N - K^T (H Z)_B. H is symmetric, so its columns are its rows.
+  void reduced_cost_hessian(const QpProblem& p) {
+    const int nz = nz_, r = rank_;
+    for (int j = 0; j < nz; ++j) HZ_.col(j) = p.H.row(nonbasic_[j]).transpose();
+    if (r > 0) {
+      for (int i = 0; i < r; ++i) HB_.col(i) = p.H.row(basic_[i]).transpose();
+      HZ_.leftCols(nz).noalias() -= HB_.leftCols(r) * K_.topLeftCorner(r, nz);
+    }
+    for (int j = 0; j < nz; ++j) G_.row(j).head(nz) = HZ_.row(nonbasic_[j]).head(nz);
+    tmp_.noalias() = p.H * xp_;
+    tmp_ += p.g;
+    reduce_gradient(p.n());
+    if (r > 0) {
+      for (int i = 0; i < r; ++i) HZB_.row(i).head(nz) = HZ_.row(basic_[i]).head(nz);
+      G_.topLeftCorner(nz, nz).noalias() -= K_.topLeftCorner(r, nz).transpose() * HZB_.topLeftCorner(r, nz);
+    }
+  }
+
+  // Reduced cost from the least-squares form: with FZ = F_N - F_B K,
+  // Z^T H Z = FZ^T FZ + diag(reg_N) + K^T diag(reg_B) K, and the gradient at x_p is
+  // F^T (F x_p - f) + reg o x_p. Forming H (n^2 r) is never needed.
+  void reduced_cost_least_squares(const QpProblem& p) {
+    const int nz = nz_, r = rank_, nr = static_cast<int>(p.f.size());
+    if (FZ_.rows() < nr) {  // sized at the first solve: a level's row count never changes
+      FZ_.resize(nr, n_);
+      FB_.resize(nr, n_);
+      res_.resize(nr);
+    }
+    auto FZ = FZ_.topLeftCorner(nr, nz);
+    for (int j = 0; j < nz; ++j) FZ.col(j) = p.F.col(nonbasic_[j]);
+    if (r > 0) {
+      auto FB = FB_.topLeftCorner(nr, r);
+      for (int i = 0; i < r; ++i) FB.col(i) = p.F.col(basic_[i]);
+      FZ.noalias() -= FB * K_.topLeftCorner(r, nz);
+    }
+    auto G = G_.topLeftCorner(nz, nz);
+    G.noalias() = FZ.transpose() * FZ;
+    for (int j = 0; j < nz; ++j) G(j, j) += p.reg[nonbasic_[j]];
+    if (r > 0) {
+      auto KD = HZB_.topLeftCorner(r, nz);  // diag(reg_B) K
+      for (int i = 0; i < r; ++i) KD.row(i) = p.reg[basic_[i]] * K_.row(i).head(nz);
+      G.noalias() += K_.topLeftCorner(r, nz).transpose() * KD;
+    }
+    res_.head(nr).noalias() = p.F * xp_;
+    res_.head(nr) -= p.f;
+    tmp_.noalias() = p.F.transpose() * res_.head(nr);
+    tmp_ += p.reg.cwiseProduct(xp_);
+    reduce_gradient(p.n());
+  }
+
+  // a = Z^T tmp = tmp_N - K^T tmp_B.
+  void reduce_gradient(int) {
+    const int nz = nz_, r = rank_;
+    for (int j = 0; j < nz; ++j) a_[j] = tmp_[nonbasic_[j]];
+    if (r > 0) {
+      for (int i = 0; i < r; ++i) ws_[i] = tmp_[basic_[i]];
+      a_.head(nz).noalias() -= K_.topLeftCorner(r, nz).transpose() * ws_.head(r);
+    }
+  }
+
   double feas_tol(int c) const { return 1e-9 * (1.0 + std::abs(bound(c))); }
 
   // x = x_p + Z y spans the solutions of A x = b with the fixed variables (lb = ub) at their
@@ -423,8 +474,8 @@ class ActiveSetBackend final : public QpBackend {
   Vector xfix_, slack_;
   std::vector<char> fixed_;
   Vector w_, xp_;
-  Matrix HZ_, HB_, HZB_, K_, CZ_, CB_;
-  Vector cx_, ws_;
+  Matrix HZ_, HB_, HZB_, K_, CZ_, FZ_, FB_, CB_;
+  Vector cx_, ws_, res_;
   std::vector<int> basic_, nonbasic_, yidx_, uj_;
   Vector usg_, bu_;
   Matrix G_;

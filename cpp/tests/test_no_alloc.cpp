@@ -74,6 +74,7 @@ class CountingBackend final : public legato::QpBackend {
   const char* name() const override { return inner_->name(); }
   int iterations() const override { return inner_->iterations(); }
   void reset() override { inner_->reset(); }
+  bool needs_hessian() const override { return inner_->needs_hessian(); }
   legato::QpStatus solve(const legato::QpProblem& qp, Eigen::Ref<legato::Vector> x) override {
     const long before = g_solver_allocations;
 #ifdef EIGEN_RUNTIME_NO_MALLOC

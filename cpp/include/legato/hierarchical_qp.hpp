@@ -41,8 +41,9 @@ class HierarchicalQp {
   const VariableLayout& layout() const { return layout_; }
   const HqpSettings& settings() const { return settings_; }
   int n_levels() const { return stack_.n_levels(); }
-  /// The QP of level k as built at the last solve (for inspection and independent checks).
-  const QpProblem& problem(int k) const { return problems_.at(k); }
+  /// The QP of level k as built at the last solve (for inspection and independent checks),
+  /// with H and g formed (a back-end that reads the least-squares form does not need them).
+  const QpProblem& problem(int k) const;
   const LevelResult& level_result(int k) const { return results_.at(k); }
   const Vector& level_solution(int k) const { return solutions_.at(k); }
   const char* backend_name() const { return backends_.front()->name(); }
@@ -68,7 +69,8 @@ class HierarchicalQp {
   // Parts shared by every level, rebuilt each tick.
   Matrix eq_C_, in_C_;
   Vector eq_d_, in_l_, in_u_, lb_, ub_;
-  std::vector<QpProblem> problems_;
+  mutable std::vector<QpProblem> problems_;
+  mutable std::vector<char> hessian_formed_;
   std::vector<std::unique_ptr<QpBackend>> backends_;
   std::vector<LevelResult> results_;
   std::vector<Vector> solutions_, residuals_;

@@ -27,8 +27,11 @@ enum class QpStatus {
 const char* to_string(QpStatus status);
 
 /// One QP of fixed dimensions; buffers are sized by the constructor.
+/// The cost may also be given in least-squares form, H = F^T F + diag(reg), g = -F^T f, which
+/// HierarchicalQp always fills; a back-end that reads it (has_least_squares) spares the caller
+/// forming H.
 struct QpProblem {
-  QpProblem(int n, int n_eq, int n_in);
+  QpProblem(int n, int n_eq, int n_in, int n_ls = 0);
   int n() const { return static_cast<int>(g.size()); }
   int n_eq() const { return static_cast<int>(b.size()); }
   int n_in() const { return static_cast<int>(l.size()); }
@@ -39,6 +42,12 @@ struct QpProblem {
   RowMatrix C;
   Vector l, u;
   Vector lb, ub;
+  RowMatrix F;  ///< n_ls x n
+  Vector f;     ///< n_ls
+  Vector reg;   ///< n
+  bool has_least_squares = false;
+  /// Fills H and g from the least-squares form.
+  void form_hessian();
 };
 
 struct QpSettings {
@@ -59,6 +68,8 @@ class QpBackend {
   virtual int iterations() const = 0;
   /// Forgets the warm start.
   virtual void reset() = 0;
+  /// Whether solve() reads H and g; false for a back-end that works from F, f and reg.
+  virtual bool needs_hessian() const { return true; }
 };
 
 /// "activeset", "proxqp" or "qpoases"; throws InvalidParameterError for another name or a back-end that this
