@@ -165,13 +165,15 @@ class ActiveSetBackend final : public QpBackend {
       for (int i = 0; i < r; ++i) FB.col(i) = p.F.col(basic_[i]);
       FZ.noalias() -= FB * K_.topLeftCorner(r, nz);
     }
+    // Only the lower triangle: the Cholesky factorization reads nothing else.
     auto G = G_.topLeftCorner(nz, nz);
-    G.noalias() = FZ.transpose() * FZ;
+    G.setZero();
+    G.selfadjointView<Eigen::Lower>().rankUpdate(FZ.transpose());
     for (int j = 0; j < nz; ++j) G(j, j) += p.reg[nonbasic_[j]];
     if (r > 0) {
-      auto KD = HZB_.topLeftCorner(r, nz);  // diag(reg_B) K
-      for (int i = 0; i < r; ++i) KD.row(i) = p.reg[basic_[i]] * K_.row(i).head(nz);
-      G.noalias() += K_.topLeftCorner(r, nz).transpose() * KD;
+      auto KD = HZB_.topLeftCorner(r, nz);  // diag(sqrt(reg_B)) K
+      for (int i = 0; i < r; ++i) KD.row(i) = std::sqrt(p.reg[basic_[i]]) * K_.row(i).head(nz);
+      G.selfadjointView<Eigen::Lower>().rankUpdate(KD.transpose());
     }
     res_.head(nr).noalias() = p.F * xp_;
     res_.head(nr) -= p.f;

@@ -175,7 +175,6 @@ void RobotModel::update_unchecked(const Eigen::Ref<const Eigen::Vector4d>& quat,
 
   // Second-order kinematics with zero acceleration: data.a gives the drift terms J̇ v.
   pinocchio::forwardKinematics(model, data, q_, v_, impl_->a_zero);
-  pinocchio::updateFramePlacements(model, data);
   pinocchio::computeJointJacobians(model, data);
   R_wb_ = data.oMi[1].rotation();
   yaw_ = std::atan2(R_wb_(1, 0), R_wb_(0, 0));
@@ -184,7 +183,7 @@ void RobotModel::update_unchecked(const Eigen::Ref<const Eigen::Vector4d>& quat,
 
   for (int i = 0; i < n_feet(); ++i) {
     const auto fid = impl_->foot_frame_ids[i];
-    foot_pos_world_.col(i) = data.oMf[fid].translation();
+    foot_pos_world_.col(i) = pinocchio::updateFramePlacement(model, data, fid).translation();
     jac6_.setZero();
     pinocchio::getFrameJacobian(model, data, fid, pinocchio::LOCAL_WORLD_ALIGNED, jac6_);
     foot_jac_.middleRows(3 * i, 3) = jac6_.topRows<3>();
