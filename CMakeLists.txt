@@ -105,6 +105,8 @@ endif()
 if(LEGATO_BUILD_EXAMPLES OR LEGATO_BUILD_TESTS)
   add_executable(legato_stand cpp/examples/stand.cpp)
   target_link_libraries(legato_stand PRIVATE legato_core)
+  add_executable(legato_bench_tick cpp/benchmarks/bench_tick.cpp)
+  target_link_libraries(legato_bench_tick PRIVATE legato_core)
 endif()
 
 if(LEGATO_BUILD_TESTS)

@@ -360,9 +360,19 @@ class ActiveSetBackend final : public QpBackend {
     Eigen::Ref<Matrix> G = G_.topLeftCorner(nz, nz);
     Eigen::LLT<Eigen::Ref<Matrix>> llt(G);
     if (llt.info() != Eigen::Success) return QpStatus::Failed;
-    Eigen::Ref<Matrix> J = J_.topLeftCorner(nz, nz);
-    J.setIdentity();
-    llt.matrixU().solveInPlace(J);
+    // L^T J = I by columns, back substitution over contiguous columns of L (Eigen's blocked
+    // triangular solver costs several times more at these sizes).
+    const auto& L = G;
+    J_.topLeftCorner(nz, nz).setZero();
+    for (int c = 0; c < nz; ++c) {
+      double* x = &J_(0, c);
+      for (int i = c; i >= 0; --i) {
+        double s = (i == c) ? 1.0 : 0.0;
+        const double* li = &L(0, i);
+        for (int k = i + 1; k <= c; ++k) s -= li[k] * x[k];
+        x[i] = s / li[i];
+      }
+    }
     // Unconstrained minimum y = -G^-1 a = -J J^T a.
     tmp_.head(nz).noalias() = J_.topLeftCorner(nz, nz).transpose() * a_.head(nz);
     y_.head(nz).noalias() = -J_.topLeftCorner(nz, nz) * tmp_.head(nz);

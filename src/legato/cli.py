@@ -35,7 +35,8 @@ def _bench(args) -> int:
     if args.what != "wbc":
         print(f"unknown benchmark {args.what!r}; available: wbc", file=sys.stderr)
         return 2
-    print_bench(bench_wbc(args.states, robot=args.robot))
+    for backend in args.backend:
+        print_bench(bench_wbc(args.states, robot=args.robot, backend=backend))
     return 0
 
 
@@ -49,6 +50,8 @@ def main(argv=None) -> int:
     b.add_argument("what", choices=["wbc"])
     b.add_argument("--states", type=int, default=3000)
     b.add_argument("--robot", default="hyq")
+    b.add_argument("--backend", nargs="+", default=["activeset"],
+                   help="QP back-ends to time, one after the other in this run (e.g. activeset proxqp)")
     b.set_defaults(func=_bench)
     args = p.parse_args(argv)
     return args.func(args)

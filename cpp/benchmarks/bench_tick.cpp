@@ -1,0 +1,86 @@
+// C++ benchmark of one whole-body controller tick (no Python): HyQ, random stance states with
+// 2, 3 or 4 feet, S1 and S3. Prints median, p99 and max per tick and the split.
+//   legato_bench_tick HYQ_URDF [n_states] [S1|S3|both] [backend]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "legato/whole_body_controller.hpp"
+
+namespace {
+
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(p * (v.size() - 1))];
+}
+
+void run(const char* urdf, int n, bool s3, const char* backend) {
+  using namespace legato;
+  auto model = RobotModel::from_urdf_file(urdf, {"lf_foot", "rf_foot", "lh_foot", "rh_foot"});
+  auto contacts = std::make_shared<ContactSet>(model->n_feet());
+  StandardTasks tasks(*model);
+  Vector q0(12);
+  q0 << -0.2, 0.75, -1.5, -0.2, -0.75, 1.5, -0.2, 0.75, -1.5, -0.2, -0.75, 1.5;
+  tasks.posture->set_reference(q0, Vector::Zero(12));
+  HqpSettings settings;
+  settings.backend = backend;
+  WholeBodyController wbc(model, contacts, s3 ? tasks.s3() : tasks.s1(), settings);
+  std::mt19937 rng(0);
+  std::normal_distribution<double> N(0.0, 1.0);
+  std::vector<double> total, mod, build, solve;
+  Eigen::Vector4d quat;
+  Eigen::Vector3d omega;
+  Vector q(12), v(12);
+  int ok = 0;
+  for (int i = 0; i < n; ++i) {
+    int order[4] = {0, 1, 2, 3};
+    std::shuffle(order, order + 4, rng);
+    const int k = 2 + static_cast<int>(rng() % 3);
+    for (int f = 0; f < 4; ++f) contacts->set_stance(f, false);
+    for (int f = 0; f < k; ++f) contacts->set_stance(order[f], true);
+    quat << 0.05 * N(rng), 0.05 * N(rng), 0.05 * N(rng), 1.0;
+    for (int j = 0; j < 3; ++j) omega[j] = 0.2 * N(rng);
+    for (int j = 0; j < 12; ++j) {
+      q[j] = q0[j] + 0.05 * N(rng);
+      v[j] = 0.3 * N(rng);
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    ok += wbc.update(quat, omega, q, v) == TickStatus::Ok;
+    const auto t1 = std::chrono::steady_clock::now();
+    if (i < 50) continue;  // warm-up
+    const auto& t = wbc.timings();
+    total.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    mod.push_back(t.model_update_us);
+    build.push_back(t.tasks_us + t.qp_build_us);
+    solve.push_back(t.qp_solve_us);
+  }
+  std::printf("%s [%s] C++ tick median %.1f us, p99 %.1f us, max %.1f us | model %.1f | build %.1f | "
+              "solve %.1f (p99 %.1f) | %d/%d ok\n",
+              s3 ? "S3" : "S1", backend, percentile(total, 0.5), percentile(total, 0.99),
+              percentile(total, 1.0), percentile(mod, 0.5), percentile(build, 0.5),
+              percentile(solve, 0.5), percentile(solve, 0.99), ok, n);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: legato_bench_tick HYQ_URDF [n_states] [S1|S3|both] [backend]\n");
+    return 2;
+  }
+  const int n = argc > 2 ? std::atoi(argv[2]) : 3000;
+  const char* which = argc > 3 ? argv[3] : "both";
+  const char* backend = argc > 4 ? argv[4] : "activeset";
+  try {
+    if (std::strcmp(which, "S3") != 0) run(argv[1], n, false, backend);
+    if (std::strcmp(which, "S1") != 0) run(argv[1], n, true, backend);
+  } catch (const legato::Error& e) {
+    std::fprintf(stderr, "legato error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
