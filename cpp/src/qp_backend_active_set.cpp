@@ -3,15 +3,18 @@
 // levels of Eq. 13), general two-sided inequalities (Eq. 10) and bounds (Eq. 11, 12), some of
 // them fixed (swing feet).
 //
-// 1. Equalities, including fixed variables, are eliminated: a rank-revealing QR of the stacked
-//    equality rows gives x = x_p + Z y with Z an orthonormal basis of their null space
-//    (redundant rows, such as a swing foot's zero contact rows, are allowed when consistent).
+// 1. Equalities are eliminated: fixed variables (lb = ub) by index, the rest by a full-pivoting
+//    LU that picks basic variables, x = x_p + Z y with Z = [-U11^-1 U12; I] on (basic,
+//    non-basic). Redundant rows, such as a swing foot's zero contact rows, are allowed when
+//    consistent.
 // 2. The reduced problem  min 1/2 y^T (Z^T H Z) y + (Z^T (H x_p + g))^T y  s.t. one-sided rows
 //    n_i^T y >= b_i  is solved by the dual active-set method of Goldfarb and Idnani (1983): it
 //    starts at the unconstrained minimum and adds the most violated constraint at a time, keeping
 //    J = L^-T Q (L the Cholesky factor of the reduced Hessian) and the triangular R of the active
 //    normals updated by Givens rotations, so no factorization is redone per iteration.
-// All buffers are sized by the constructor; solve() allocates nothing.
+//    Z^T H Z is formed from the least-squares form F when the problem carries it.
+// All buffers are sized by the constructor (those of the least-squares rows at the first solve);
+// solve() allocates nothing after that.
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
@@ -38,7 +41,7 @@ class ActiveSetBackend final : public QpBackend {
         beq_(Vector::Zero(n_eq)),
         c_(Vector::Zero(n_eq)),
         lu_(n_eq, n),
-        Q_(Matrix::Zero(n, n)),
+        Z_(Matrix::Zero(n, n)),
         xfix_(Vector::Zero(n)),
         slack_(Vector::Zero(2 * (n_in + n))),
         fixed_(n, 0),
@@ -87,7 +90,7 @@ class ActiveSetBackend final : public QpBackend {
     iterations_ = 0;
     if (!eliminate_equalities(p)) return QpStatus::PrimalInfeasible;
     const int nz = nz_;
-    const auto Z = Q_.leftCols(nz);
+    const auto Z = Z_.leftCols(nz);
     const int r = rank_;
     if (p.has_least_squares) {
       reduced_cost_least_squares(p);
@@ -141,7 +144,7 @@ class ActiveSetBackend final : public QpBackend {
     for (int j = 0; j < nz; ++j) G_.row(j).head(nz) = HZ_.row(nonbasic_[j]).head(nz);
     tmp_.noalias() = p.H * xp_;
     tmp_ += p.g;
-    reduce_gradient(p.n());
+    reduce_gradient();
     if (r > 0) {
       for (int i = 0; i < r; ++i) HZB_.row(i).head(nz) = HZ_.row(basic_[i]).head(nz);
       G_.topLeftCorner(nz, nz).noalias() -= K_.topLeftCorner(r, nz).transpose() * HZB_.topLeftCorner(r, nz);
@@ -179,11 +182,11 @@ class ActiveSetBackend final : public QpBackend {
     res_.head(nr) -= p.f;
     tmp_.noalias() = p.F.transpose() * res_.head(nr);
     tmp_ += p.reg.cwiseProduct(xp_);
-    reduce_gradient(p.n());
+    reduce_gradient();
   }
 
   // a = Z^T tmp = tmp_N - K^T tmp_B.
-  void reduce_gradient(int) {
+  void reduce_gradient() {
     const int nz = nz_, r = rank_;
     for (int j = 0; j < nz; ++j) a_[j] = tmp_[nonbasic_[j]];
     if (r > 0) {
@@ -243,7 +246,7 @@ class ActiveSetBackend final : public QpBackend {
       for (int jj = rank; jj < n_; ++jj) {
         const int j = colq[jj];
         if (fixed_[j]) continue;
-        auto z = Q_.col(nz_);
+        auto z = Z_.col(nz_);
         z.setZero();
         z[j] = 1.0;
         for (int i = rank - 1; i >= 0; --i) {
@@ -265,7 +268,7 @@ class ActiveSetBackend final : public QpBackend {
       nz_ = 0;
       for (int j = 0; j < n_; ++j) {
         if (fixed_[j]) continue;
-        auto z = Q_.col(nz_);
+        auto z = Z_.col(nz_);
         z.setZero();
         z[j] = 1.0;
         yidx_[j] = nz_;
@@ -320,11 +323,11 @@ class ActiveSetBackend final : public QpBackend {
       return;
     }
     if (has_lo) {
-      N_.row(m_).head(nz) = Q_.row(i).head(nz);
+      N_.row(m_).head(nz) = Z_.row(i).head(nz);
       bn_[m_++] = lo - xp_[i];
     }
     if (has_hi) {
-      N_.row(m_).head(nz) = -Q_.row(i).head(nz);
+      N_.row(m_).head(nz) = -Z_.row(i).head(nz);
       bn_[m_++] = xp_[i] - hi;
     }
   }
@@ -379,7 +382,7 @@ class ActiveSetBackend final : public QpBackend {
     int q = 0;
     const int m_all = m_ + mu_;
     for (int i = 0; i < m_all; ++i) is_active_[i] = 0;
-    const int max_iter = std::max(settings_.max_iter, 10 * (m_all + nz));
+    const int max_iter = settings_.max_iter;
     auto Jq = [&]() { return J_.topLeftCorner(nz, nz); };
 
     while (true) {
@@ -482,7 +485,7 @@ class ActiveSetBackend final : public QpBackend {
   RowMatrix Af_;
   Vector beq_, c_;
   Eigen::FullPivLU<RowMatrix> lu_;
-  Matrix Q_;  // Z in its first nz columns
+  Matrix Z_;  // Z in its first nz columns
   Vector xfix_, slack_;
   std::vector<char> fixed_;
   Vector w_, xp_;
