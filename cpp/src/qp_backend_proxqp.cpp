@@ -13,8 +13,7 @@ class ProxQpBackend final : public QpBackend {
  public:
   ProxQpBackend(int n, int n_eq, int n_in, const QpSettings& s)
       : qp_(n, n_eq, n_in, /*box_constraints=*/true, pq::HessianType::Dense,
-            pq::DenseBackend::PrimalDualLDLT),
-        settings_(s) {
+            pq::DenseBackend::PrimalDualLDLT) {
     qp_.settings.eps_abs = s.eps_abs;
     qp_.settings.eps_rel = 0.0;
     qp_.settings.max_iter = s.max_iter;
@@ -83,7 +82,6 @@ class ProxQpBackend final : public QpBackend {
 
  private:
   pq::dense::QP<double> qp_;
-  QpSettings settings_;
   bool initialized_ = false;
 };
 

@@ -8,6 +8,8 @@
 from __future__ import annotations
 
 import dataclasses
+import functools
+import operator
 
 import numpy as np
 
@@ -70,10 +72,8 @@ class StandardTasks:
         return tasks
 
     def all_contacts(self):
-        level = self.contacts[0] + self.contacts[1] if len(self.contacts) > 1 else self.contacts[0]
-        for c in self.contacts[2:]:
-            level = level + c
-        return level
+        """The sum of the contact tasks (level 1 of S3)."""
+        return functools.reduce(operator.add, self.contacts)
 
     def constraints(self):
         return [self.dynamics, self.friction, self.joint_acceleration, self.force_bounds]
