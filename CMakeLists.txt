@@ -52,7 +52,9 @@ add_library(legato_core
   cpp/src/qp_backend_proxqp.cpp
   cpp/src/qp_backend_active_set.cpp
   cpp/src/hierarchical_qp.cpp
-  cpp/src/whole_body_controller.cpp)
+  cpp/src/whole_body_controller.cpp
+  cpp/src/wpg.cpp
+  cpp/src/locomotion.cpp)
 add_library(legato::legato_core ALIAS legato_core)
 target_include_directories(legato_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>

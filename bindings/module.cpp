@@ -2,12 +2,15 @@
 // argument checking that needs Python (names, profiles) and the composition sugar.
 #include <nanobind/eigen/dense.h>
 #include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
 #include <nanobind/stl/pair.h>
 #include <nanobind/stl/shared_ptr.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include "legato/locomotion.hpp"
 #include "legato/whole_body_controller.hpp"
+#include "legato/wpg.hpp"
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -69,6 +72,18 @@ NB_MODULE(_core, m) {
       .def("foot_velocity_world", &RobotModel::foot_velocity_world, "foot"_a)
       .def("foot_jacobian", [](const RobotModel& r, int i) -> Matrix { return r.foot_jacobian(i); }, "foot"_a)
       .def("foot_drift", [](const RobotModel& r, int i) -> Eigen::Vector3d { return r.foot_drift(i); }, "foot"_a)
+      .def("leg_joints", &RobotModel::leg_joints, "foot"_a)
+      .def("hip_position_base", &RobotModel::hip_position_base, "foot"_a)
+      .def("reference_kinematics", [](const RobotModel& r, const RefV& q) {
+             if (q.size() != r.n_joints()) {
+               throw DimensionError("q_joints must have size " + std::to_string(r.n_joints()) +
+                                    ", got " + std::to_string(q.size()));
+             }
+             Matrix3X p(3, r.n_feet());
+             Matrix J(3 * r.n_feet(), 3);
+             r.reference_kinematics(q, p, J);
+             return std::make_pair(Matrix(p), J);
+           }, "q_joints"_a, "Feet in the base frame (3 x n_feet) and 3 x 3 leg Jacobians (stacked).")
       .def("inverse_dynamics", [](const RobotModel& r, const RefV& a, const RefV& f) {
              Vector tau(r.nv());
              r.inverse_dynamics(a, f, tau);
@@ -302,4 +317,200 @@ NB_MODULE(_core, m) {
       .def_prop_ro("backend", [](const WholeBodyController& w) { return std::string(w.hqp().backend_name()); })
       .def("reset_warm_start", [](WholeBodyController& w) { w.hqp().reset_warm_start(); })
       .def("task", &WholeBodyController::task, "name"_a);
+
+  // ---- walking pattern generator (Sec. 3) and estimators (Sec. 2.4)
+  nb::class_<Gait>(m, "Gait")
+      .def(nb::init<>())
+      .def("__init__", [](Gait* g, const std::string& name, double T, double df, const std::vector<double>& ph) {
+             new (g) Gait();
+             g->name = name; g->cycle_time = T; g->duty_factor = df; g->liftoff_phase = ph;
+           }, "name"_a, "cycle_time"_a, "duty_factor"_a, "liftoff_phase"_a)
+      .def_rw("name", &Gait::name)
+      .def_rw("cycle_time", &Gait::cycle_time)
+      .def_rw("duty_factor", &Gait::duty_factor)
+      .def_rw("liftoff_phase", &Gait::liftoff_phase)
+      .def_prop_ro("swing_time", &Gait::swing_time)
+      .def_prop_ro("stance_time", &Gait::stance_time)
+      .def_prop_ro("swing_frequency", &Gait::swing_frequency)
+      .def("validate", &Gait::validate, "n_legs"_a)
+      .def_static("trot", &Gait::trot, "cycle_time"_a = 0.9, "duty_factor"_a = 0.55)
+      .def_static("crawl", &Gait::crawl, "cycle_time"_a = 2.4, "duty_factor"_a = 0.8)
+      .def("__repr__", [](const Gait& g) {
+        return "Gait(name='" + g.name + "', cycle_time=" + std::to_string(g.cycle_time) +
+               ", duty_factor=" + std::to_string(g.duty_factor) + ")";
+      });
+  nb::class_<GaitScheduler>(m, "GaitScheduler")
+      .def(nb::init<int, const Gait&>(), "n_legs"_a, "gait"_a)
+      .def("start", &GaitScheduler::start)
+      .def("stop", &GaitScheduler::stop)
+      .def_prop_ro("running", &GaitScheduler::running)
+      .def("step", [](GaitScheduler& s, double dt) {
+             Eigen::VectorXi t = Eigen::VectorXi::Zero(static_cast<int>(s.gait().liftoff_phase.size()));
+             s.step(dt, t);
+             return t;
+           }, "dt"_a, "Advances the clock; returns 1 for each leg whose lift-off phase was crossed.")
+      .def("set_gait", &GaitScheduler::set_gait, "gait"_a)
+      .def("set_timing", &GaitScheduler::set_timing, "cycle_time"_a, "duty_factor"_a)
+      .def_prop_ro("gait", &GaitScheduler::gait, nb::rv_policy::copy)
+      .def_prop_ro("gait_change_pending", &GaitScheduler::gait_change_pending)
+      .def_prop_ro("phase", &GaitScheduler::phase)
+      .def_prop_ro("cycles", &GaitScheduler::cycles);
+  nb::class_<FootholdPlan>(m, "FootholdPlan")
+      .def_ro("linear", &FootholdPlan::linear)
+      .def_ro("angular", &FootholdPlan::angular)
+      .def_ro("offset", &FootholdPlan::offset)
+      .def_ro("delta", &FootholdPlan::delta)
+      .def_ro("length", &FootholdPlan::length)
+      .def_ro("heading", &FootholdPlan::heading);
+  m.def("plan_foothold", &plan_foothold, "velocity"_a, "yaw_rate"_a, "swing_frequency"_a, "hip"_a,
+        "virtual_foothold"_a, "foot"_a, "Eq. 19 to 25, in the horizontal frame H.");
+  m.def("swing_trajectory", [](double s, double L, double H, double f, double depth) {
+          Eigen::Vector3d x, v;
+          swing_trajectory(s, L, H, f, depth, x, v);
+          return std::make_pair(x, v);
+        }, "s"_a, "step_length"_a, "step_height"_a, "swing_frequency"_a, "reach_depth"_a = 0.0,
+        "Eq. 26 and 29 in the swing frame: (position, velocity) at swing phase s = f_sw t.");
+  m.def("swing_frame_rotation", &swing_frame_rotation, "heading_world"_a, "terrain_roll"_a = 0.0,
+        "terrain_pitch"_a = 0.0);
+  m.def("estimate_contact_force", &estimate_contact_force, "model"_a, "foot"_a, "tau_joints"_a,
+        "Eq. 18 on the model's current update: the foot's contact force in W [N].");
+  m.def("estimate_base_height", &estimate_base_height, "model"_a, "stance"_a, "Eq. 16, 17 [m].");
+
+  nb::enum_<LegPhase>(m, "LegPhase").value("STANCE", LegPhase::Stance).value("SWING", LegPhase::Swing);
+  nb::enum_<LocomotionMode>(m, "LocomotionMode")
+      .value("IDLE", LocomotionMode::Idle)
+      .value("STANDING_UP", LocomotionMode::StandingUp)
+      .value("STANDING", LocomotionMode::Standing)
+      .value("WALKING", LocomotionMode::Walking)
+      .value("STANDING_DOWN", LocomotionMode::StandingDown)
+      .value("DOWN", LocomotionMode::Down);
+  nb::class_<LocomotionParameters>(m, "LocomotionParameters")
+      .def(nb::init<>())
+      .def_rw("dt", &LocomotionParameters::dt)
+      .def_rw("contact_threshold", &LocomotionParameters::contact_threshold)
+      .def_rw("haptic_enable_phase", &LocomotionParameters::haptic_enable_phase)
+      .def_rw("step_height", &LocomotionParameters::step_height)
+      .def_rw("clik_gain", &LocomotionParameters::clik_gain)
+      .def_rw("reach_depth", &LocomotionParameters::reach_depth)
+      .def_rw("touchdown_timeout_phase", &LocomotionParameters::touchdown_timeout_phase)
+      .def_rw("load_time", &LocomotionParameters::load_time)
+      .def_rw("stand_up_time", &LocomotionParameters::stand_up_time)
+      .def_rw("stand_down_time", &LocomotionParameters::stand_down_time)
+      .def_rw("nominal_height", &LocomotionParameters::nominal_height)
+      .def_rw("yaw_tracking_window", &LocomotionParameters::yaw_tracking_window)
+      .def_rw("orientation_kp", &LocomotionParameters::orientation_kp)
+      .def_rw("orientation_kd", &LocomotionParameters::orientation_kd)
+      .def_rw("joint_acceleration_limit", &LocomotionParameters::joint_acceleration_limit)
+      .def_rw("height_rate", &LocomotionParameters::height_rate)
+      .def_rw("orientation_rate", &LocomotionParameters::orientation_rate)
+      .def_rw("stance_kp", &LocomotionParameters::stance_kp)
+      .def_rw("stance_kd", &LocomotionParameters::stance_kd)
+      .def_rw("swing_kp", &LocomotionParameters::swing_kp)
+      .def_rw("swing_kd", &LocomotionParameters::swing_kd)
+      .def_rw("nominal_posture", &LocomotionParameters::nominal_posture)
+      .def_rw("rest_posture", &LocomotionParameters::rest_posture)
+      .def_rw("terrain_rpy", &LocomotionParameters::terrain_rpy);
+  nb::class_<LocomotionCommand>(m, "LocomotionCommand")
+      .def(nb::init<>())
+      .def_rw("twist", &LocomotionCommand::twist)
+      .def_rw("rpy", &LocomotionCommand::rpy)
+      .def_rw("height", &LocomotionCommand::height)
+      .def_rw("step_height", &LocomotionCommand::step_height);
+  nb::class_<LocomotionTimings>(m, "LocomotionTimings")
+      .def_ro("wpg_us", &LocomotionTimings::wpg_us)
+      .def_ro("wbc_us", &LocomotionTimings::wbc_us)
+      .def_ro("total_us", &LocomotionTimings::total_us);
+  nb::class_<LocomotionController>(m, "LocomotionController", nb::dynamic_attr())
+      .def(nb::init<std::shared_ptr<RobotModel>, const LocomotionParameters&, const std::vector<Gait>&,
+                    const std::string&, const HqpSettings&, double, double, double>(),
+           "model"_a, "parameters"_a, "gaits"_a, "stack"_a = "S1", "settings"_a = HqpSettings(),
+           "friction"_a = 0.8, "s1_contact_weight"_a = 1e6, "s1_orientation_weight"_a = 1e3)
+      .def("update", &LocomotionController::update, "quat"_a, "gyro"_a, "q"_a, "dq"_a, "tau_measured"_a,
+           nb::rv_policy::reference_internal,
+           "One tick from the sensors; returns the torques (a view, valid until the next tick).")
+      .def("set_command", &LocomotionController::set_command, "command"_a)
+      .def_prop_ro("command", &LocomotionController::command, nb::rv_policy::copy)
+      .def("stand_up", &LocomotionController::stand_up)
+      .def("stand_down", &LocomotionController::stand_down)
+      .def("start_walking", &LocomotionController::start_walking)
+      .def("stop_walking", &LocomotionController::stop_walking)
+      .def("set_gait", &LocomotionController::set_gait, "name"_a)
+      .def("set_gait_timing", &LocomotionController::set_gait_timing, "cycle_time"_a, "duty_factor"_a)
+      .def_prop_ro("mode", &LocomotionController::mode)
+      .def_prop_ro("walk_requested", &LocomotionController::walk_requested)
+      .def_prop_ro("time", &LocomotionController::time)
+      .def_prop_ro("gait", &LocomotionController::gait, nb::rv_policy::copy)
+      .def_prop_ro("gait_phase", [](const LocomotionController& c) { return c.scheduler().phase(); })
+      .def_prop_ro("gait_change_pending", [](const LocomotionController& c) { return c.scheduler().gait_change_pending(); })
+      .def("leg_phase", &LocomotionController::leg_phase, "leg"_a)
+      .def("swing_phase", &LocomotionController::swing_phase, "leg"_a)
+      .def("contact_detected", &LocomotionController::contact_detected, "leg"_a)
+      .def("foothold", &LocomotionController::foothold, "leg"_a, nb::rv_policy::copy)
+      .def_prop_ro("estimated_forces", &LocomotionController::estimated_forces, nb::rv_policy::reference_internal)
+      .def_prop_ro("estimated_height", &LocomotionController::estimated_height)
+      .def_prop_ro("height_reference", &LocomotionController::height_reference)
+      .def_prop_ro("foot_reference", &LocomotionController::foot_reference, nb::rv_policy::reference_internal)
+      .def_prop_ro("foot_velocity_reference", &LocomotionController::foot_velocity_reference, nb::rv_policy::reference_internal)
+      .def_prop_ro("joint_reference", &LocomotionController::joint_reference, nb::rv_policy::reference_internal)
+      .def_prop_ro("joint_velocity_reference", &LocomotionController::joint_velocity_reference, nb::rv_policy::reference_internal)
+      .def_prop_ro("orientation_reference_rpy", &LocomotionController::orientation_reference_rpy, nb::rv_policy::copy)
+      .def_prop_ro("torques", &LocomotionController::torques, nb::rv_policy::reference_internal)
+      .def_prop_ro("late_touchdowns", &LocomotionController::late_touchdowns)
+      .def_prop_ro("touchdowns", &LocomotionController::touchdowns)
+      .def_prop_ro("saturated_ticks", &LocomotionController::saturated_ticks)
+      .def_prop_ro("timings", &LocomotionController::timings, nb::rv_policy::copy)
+      .def_prop_ro("parameters", [](const LocomotionController& c) { return c.parameters(); })
+      .def_prop_ro("wbc", [](LocomotionController& c) -> WholeBodyController& { return c.wbc(); },
+                   nb::rv_policy::reference_internal)
+      .def_prop_ro("orientation_task", [](LocomotionController& c) { return c.tasks().orientation; })
+      .def_prop_ro("posture_task", [](LocomotionController& c) { return c.tasks().posture; })
+      .def_prop_ro("contacts", [](LocomotionController& c) { return c.wbc().contacts_ptr(); })
+      .def("log_fields", [](const LocomotionController& c) {
+             std::vector<std::string> f = {"mode", "gait_phase", "height_estimate", "height_reference",
+                                           "roll_reference", "pitch_reference", "yaw_reference"};
+             const int nf = c.wbc().layout().n_feet, n = c.wbc().layout().nv - 6;
+             const char* xyz[3] = {"x", "y", "z"};
+             for (int i = 0; i < nf; ++i) f.push_back("leg_phase_" + std::to_string(i));
+             for (int i = 0; i < nf; ++i) f.push_back("swing_phase_" + std::to_string(i));
+             for (int i = 0; i < nf; ++i) f.push_back("contact_detected_" + std::to_string(i));
+             for (int i = 0; i < nf; ++i) for (int k = 0; k < 3; ++k) f.push_back("force_estimate_" + std::to_string(i) + "_" + xyz[k]);
+             for (int i = 0; i < nf; ++i) for (int k = 0; k < 3; ++k) f.push_back("foot_reference_" + std::to_string(i) + "_" + xyz[k]);
+             for (int i = 0; i < nf; ++i) for (int k = 0; k < 3; ++k) f.push_back("wbc_force_" + std::to_string(i) + "_" + xyz[k]);
+             for (int j = 0; j < n; ++j) f.push_back("q_reference_" + std::to_string(j));
+             for (int j = 0; j < n; ++j) f.push_back("dq_reference_" + std::to_string(j));
+             for (int j = 0; j < n; ++j) f.push_back("tau_" + std::to_string(j));
+             for (const char* s : {"wbc_status", "time_total_us", "time_wpg_us", "time_wbc_us",
+                                   "time_model_us", "time_qp_solve_us"}) f.push_back(s);
+             return f;
+           }, "Names of the columns write_log fills, in order.")
+      .def("write_log", [](const LocomotionController& c, nb::ndarray<double, nb::ndim<1>, nb::c_contig, nb::device::cpu> out) {
+             const int nf = c.wbc().layout().n_feet, n = c.wbc().layout().nv - 6;
+             const size_t size = 7 + 3 * nf + 9 * nf + 3 * n + 6;
+             if (out.shape(0) != size) {
+               throw DimensionError("write_log: the row must have " + std::to_string(size) + " entries, got " +
+                                    std::to_string(out.shape(0)));
+             }
+             double* o = out.data();
+             *o++ = static_cast<double>(c.mode());
+             *o++ = c.scheduler().phase();
+             *o++ = c.estimated_height();
+             *o++ = c.height_reference();
+             for (int k = 0; k < 3; ++k) *o++ = c.orientation_reference_rpy()(k);
+             for (int i = 0; i < nf; ++i) *o++ = static_cast<double>(c.leg_phase(i));
+             for (int i = 0; i < nf; ++i) *o++ = c.swing_phase(i);
+             for (int i = 0; i < nf; ++i) *o++ = c.contact_detected(i) ? 1.0 : 0.0;
+             for (int i = 0; i < nf; ++i) for (int k = 0; k < 3; ++k) *o++ = c.estimated_forces()(k, i);
+             for (int i = 0; i < nf; ++i) for (int k = 0; k < 3; ++k) *o++ = c.foot_reference()(k, i);
+             const auto F = c.wbc().contact_forces();
+             for (int i = 0; i < 3 * nf; ++i) *o++ = F(i);
+             for (int j = 0; j < n; ++j) *o++ = c.joint_reference()(j);
+             for (int j = 0; j < n; ++j) *o++ = c.joint_velocity_reference()(j);
+             for (int j = 0; j < n; ++j) *o++ = c.torques()(j);
+             *o++ = static_cast<double>(c.wbc().status());
+             *o++ = c.timings().total_us;
+             *o++ = c.timings().wpg_us;
+             *o++ = c.timings().wbc_us;
+             *o++ = c.wbc().timings().model_update_us;
+             *o++ = c.wbc().timings().qp_solve_us;
+           }, "row"_a, "Writes this tick's diagnostics into a float64 row (see log_fields); no allocation.");
 }

@@ -36,7 +36,7 @@ def test_non_finite_inputs(ctrl):
 
 
 def test_gains_not_positive_definite(ctrl):
-    with pytest.raises(errors.InvalidParameterError, match="postural Kp must be positive.*-1"):
+    with pytest.raises(errors.InvalidParameterError, match="postural Kp must be non-negative.*-1"):
         kp = np.full(12, 500.0)
         kp[4] = -1.0
         ctrl.tasks.posture.set_gains(kp, np.full(12, 20.0))

@@ -23,6 +23,11 @@ namespace legato {
 struct RobotModel::Impl {
   pinocchio::Model model;
   std::unique_ptr<pinocchio::Data> data;
+  std::unique_ptr<pinocchio::Data> ref_data;  // for reference_kinematics
+  Vector ref_q;
+  Matrix ref_jac6;
+  std::vector<std::vector<int>> leg_joints;
+  std::vector<Eigen::Vector3d> hips;
   std::vector<pinocchio::FrameIndex> foot_frame_ids;
   std::vector<std::string> joint_names;
   std::vector<std::string> foot_names;
@@ -57,7 +62,13 @@ static void build_checks(const pinocchio::Model& model, const std::vector<std::s
       }
       throw UnknownNameError("foot frame '" + name + "' is not in the model; frames are: " + known);
     }
-    impl.foot_frame_ids.push_back(model.getFrameId(name));
+    const auto fid = model.getFrameId(name);
+    impl.foot_frame_ids.push_back(fid);
+    std::vector<int> leg;
+    for (const auto j : model.supports[model.frames[fid].parentJoint]) {
+      if (j >= 2) leg.push_back(model.joints[j].idx_v() - 6);
+    }
+    impl.leg_joints.push_back(leg);
   }
   for (pinocchio::JointIndex j = 2; j < static_cast<pinocchio::JointIndex>(model.njoints); ++j) {
     impl.joint_names.push_back(model.names[j]);
@@ -83,6 +94,21 @@ std::shared_ptr<RobotModel> RobotModel::from_urdf_string(const std::string& urdf
   }
   build_checks(impl->model, feet, *impl);
   impl->data = std::make_unique<pinocchio::Data>(impl->model);
+  impl->ref_data = std::make_unique<pinocchio::Data>(impl->model);
+  impl->ref_q = pinocchio::neutral(impl->model);
+  impl->ref_jac6 = Matrix::Zero(6, impl->model.nv);
+  pinocchio::forwardKinematics(impl->model, *impl->ref_data, impl->ref_q);
+  for (size_t i = 0; i < impl->leg_joints.size(); ++i) {
+    const auto& leg = impl->leg_joints[i];
+    Eigen::Vector3d hip = Eigen::Vector3d::Zero();
+    if (!leg.empty()) {
+      // The joint whose velocity index is 6 + leg[0].
+      for (pinocchio::JointIndex j = 2; j < static_cast<pinocchio::JointIndex>(impl->model.njoints); ++j) {
+        if (impl->model.joints[j].idx_v() - 6 == leg[0]) hip = impl->ref_data->oMi[j].translation();
+      }
+    }
+    impl->hips.push_back(hip);
+  }
   return std::shared_ptr<RobotModel>(new RobotModel(std::move(impl)));
 }
 
@@ -201,6 +227,40 @@ void RobotModel::update_unchecked(const Eigen::Ref<const Eigen::Vector4d>& quat,
   M_.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>();
   h_ = pinocchio::nonLinearEffects(model, data, q_, v_);
   updated_ = true;
+}
+
+const std::vector<int>& RobotModel::leg_joints(int foot) const {
+  if (foot < 0 || foot >= n_feet()) {
+    throw UnknownNameError("foot index must be in [0, " + std::to_string(n_feet()) + "), got " +
+                           std::to_string(foot));
+  }
+  return impl_->leg_joints[foot];
+}
+
+Eigen::Vector3d RobotModel::hip_position_base(int foot) const {
+  leg_joints(foot);  // checks the index
+  return impl_->hips[foot];
+}
+
+void RobotModel::reference_kinematics(const Eigen::Ref<const Vector>& q_joints,
+                                      Eigen::Ref<Matrix3X> feet_base,
+                                      Eigen::Ref<Matrix> leg_jacobians) const {
+  const auto& model = impl_->model;
+  auto& data = *impl_->ref_data;
+  // Base at the origin with identity orientation: LOCAL_WORLD_ALIGNED is the base frame.
+  impl_->ref_q.tail(n_joints()) = q_joints;
+  pinocchio::computeJointJacobians(model, data, impl_->ref_q);
+  leg_jacobians.setZero();
+  for (int i = 0; i < n_feet(); ++i) {
+    const auto fid = impl_->foot_frame_ids[i];
+    feet_base.col(i) = pinocchio::updateFramePlacement(model, data, fid).translation();
+    impl_->ref_jac6.setZero();
+    pinocchio::getFrameJacobian(model, data, fid, pinocchio::LOCAL_WORLD_ALIGNED, impl_->ref_jac6);
+    const auto& leg = impl_->leg_joints[i];
+    for (size_t k = 0; k < leg.size() && static_cast<Eigen::Index>(k) < leg_jacobians.cols(); ++k) {
+      leg_jacobians.block<3, 1>(3 * i, k) = impl_->ref_jac6.block<3, 1>(0, 6 + leg[k]);
+    }
+  }
 }
 
 void RobotModel::inverse_dynamics(const Eigen::Ref<const Vector>& a,

@@ -185,8 +185,10 @@ PosturalTask::PosturalTask(const RobotModel& model, std::string name)
 }
 
 void PosturalTask::set_gains(const Eigen::Ref<const Vector>& kp, const Eigen::Ref<const Vector>& kd) {
-  detail::check_gain(kp, rows(), "postural Kp", true);
-  detail::check_gain(kd, rows(), "postural Kd", true);
+  // Non-negative: a zero gain leaves that joint to its feed-forward acceleration (the walking
+  // pattern generator gives swing legs their impedance that way).
+  detail::check_gain(kp, rows(), "postural Kp", false);
+  detail::check_gain(kd, rows(), "postural Kd", false);
   kp_ = kp;
   kd_ = kd;
 }

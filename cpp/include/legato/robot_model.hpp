@@ -101,6 +101,17 @@ class RobotModel {
     return foot_jac_.middleRows(3 * foot, 3) * v_;
   }
 
+  /// The actuated joints that move foot `foot` (indices in [0, n), root to tip).
+  const std::vector<int>& leg_joints(int foot) const;
+  /// Position of the leg's first joint (the hip) in the base frame [m], at any posture.
+  Eigen::Vector3d hip_position_base(int foot) const;
+  /// Kinematics at a joint configuration other than the measured one (the walking pattern
+  /// generator's integrated references, Sec. 3.4): every foot's position in the base frame and
+  /// its Jacobian with respect to its own leg's joints (3 x leg size, stacked per foot as a
+  /// 3 n_feet x max leg size matrix). Uses a second Pinocchio data; allocation-free.
+  void reference_kinematics(const Eigen::Ref<const Vector>& q_joints, Eigen::Ref<Matrix3X> feet_base,
+                            Eigen::Ref<Matrix> leg_jacobians) const;
+
   /// Inverse dynamics with contact forces: tau = M a + h - Jc^T F, all nv rows.
   void inverse_dynamics(const Eigen::Ref<const Vector>& a, const Eigen::Ref<const Vector>& forces,
                         Eigen::Ref<Vector> tau) const;

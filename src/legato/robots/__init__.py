@@ -45,6 +45,11 @@ class RobotProfile:
     joint_acceleration_limit: float  #: [rad/s^2]
     friction: float
     gains: dict
+    #: [locomotion] section: walking pattern generator and simulation settings (see hyq.toml)
+    locomotion: dict = dataclasses.field(default_factory=dict)
+    #: [gaits.NAME] sections: cycle_time, duty_factor and optionally liftoff_phase per gait
+    gaits: dict = dataclasses.field(default_factory=dict)
+    rest_posture: np.ndarray | None = None  #: [rad], model order; the stand-down posture
 
 
 def available_robots() -> list[str]:
@@ -81,7 +86,17 @@ def load_profile(name_or_path: str | Path) -> RobotProfile:
         joint_acceleration_limit=float(data["joint_acceleration_limit"]),
         friction=float(data["friction"]),
         gains=dict(data.get("gains", {})),
+        locomotion=dict(data.get("locomotion", {})),
+        gaits={k: dict(v) for k, v in data.get("gaits", {}).items()},
+        rest_posture=_posture(data, "rest_posture", path) if "rest_posture" in data else None,
     )
+
+
+def _posture(data: dict, key: str, path: Path) -> np.ndarray:
+    posture = np.asarray(data[key], dtype=float)
+    if posture.shape != (len(data["joints"]),):
+        raise ModelError(f"profile {path.name}: {key} must have {len(data['joints'])} entries, got {posture.size}")
+    return posture
 
 
 def load_robot(name_or_profile: str | RobotProfile) -> tuple[RobotModel, RobotProfile]:
@@ -94,5 +109,11 @@ def load_robot(name_or_profile: str | RobotProfile) -> tuple[RobotModel, RobotPr
     missing = [j for j in model.joint_names if j not in index]
     if missing:
         raise UnknownNameError(f"profile {profile.name}: joints {missing} of the URDF are not listed")
+    if list(profile.joints) == list(model.joint_names):
+        return model, profile  # already in the model's order
     posture = np.array([profile.nominal_posture[index[j]] for j in model.joint_names])
-    return model, dataclasses.replace(profile, nominal_posture=posture, joints=list(model.joint_names))
+    rest = None
+    if profile.rest_posture is not None:
+        rest = np.array([profile.rest_posture[index[j]] for j in model.joint_names])
+    return model, dataclasses.replace(profile, nominal_posture=posture, rest_posture=rest,
+                                      joints=list(model.joint_names))

@@ -1,0 +1,106 @@
+"""The locomotion controller of Fig. 3 for a robot profile: estimators, walking pattern
+generator and whole-body controller, one C++ call per tick.
+
+    >>> import legato
+    >>> loco = legato.make_locomotion("hyq", stack="S1")
+    >>> loco.stand_up(); loco.start_walking()
+    >>> tau = loco.update(quat_xyzw, gyro, q, dq, tau_measured)   # every 1 ms
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from legato._core import (
+    Gait,
+    HqpSettings,
+    LocomotionCommand,
+    LocomotionController,
+    LocomotionParameters,
+)
+from legato.errors import InvalidParameterError, UnknownNameError
+from legato.robots import RobotProfile, load_robot
+
+__all__ = ["make_locomotion", "profile_gaits", "locomotion_parameters", "command"]
+
+_GAIT_FACTORIES = {"trot": Gait.trot, "crawl": Gait.crawl}
+
+
+def profile_gaits(profile: RobotProfile) -> list[Gait]:
+    """The gaits of a profile's [gaits.NAME] sections (trot and crawl by default), trot first."""
+    specs = dict(profile.gaits) or {"trot": {}, "crawl": {}}
+    gaits = []
+    for name, spec in specs.items():
+        if "liftoff_phase" in spec:
+            g = Gait(name, float(spec.get("cycle_time", 1.0)), float(spec.get("duty_factor", 0.6)),
+                     [float(p) for p in spec["liftoff_phase"]])
+        elif name in _GAIT_FACTORIES:
+            g = _GAIT_FACTORIES[name]()
+            if "cycle_time" in spec:
+                g.cycle_time = float(spec["cycle_time"])
+            if "duty_factor" in spec:
+                g.duty_factor = float(spec["duty_factor"])
+        else:
+            raise InvalidParameterError(
+                f"profile {profile.name}: gait {name!r} needs a liftoff_phase list (one phase in "
+                f"[0, 1) per foot, in the order {profile.feet})"
+            )
+        g.validate(len(profile.feet))
+        gaits.append(g)
+    gaits.sort(key=lambda g: g.name != "trot")
+    return gaits
+
+
+def locomotion_parameters(profile: RobotProfile, **overrides) -> LocomotionParameters:
+    """LocomotionParameters from a profile's [locomotion] and [gains] sections, then `overrides`."""
+    p = LocomotionParameters()
+    loco = profile.locomotion
+    for key in ("contact_threshold", "step_height", "clik_gain", "nominal_height", "stand_up_time",
+                "stand_down_time", "reach_depth", "touchdown_timeout_phase", "load_time",
+                "haptic_enable_phase", "yaw_tracking_window"):
+        if key in loco:
+            setattr(p, key, float(loco[key]))
+    if "reach_depth" not in loco:
+        p.reach_depth = p.step_height
+    g = profile.gains
+    p.stance_kp = float(g.get("stance_kp", p.stance_kp))
+    p.stance_kd = float(g.get("stance_kd", p.stance_kd))
+    p.swing_kp = float(g.get("swing_kp", p.swing_kp))
+    if "swing_kd" in g:
+        p.swing_kd = np.asarray(g["swing_kd"], dtype=float)
+    p.orientation_kp = float(g.get("orientation_kp", p.orientation_kp))
+    p.orientation_kd = float(g.get("orientation_kd", p.orientation_kd))
+    p.joint_acceleration_limit = profile.joint_acceleration_limit
+    p.nominal_posture = np.asarray(profile.nominal_posture, dtype=float)
+    if profile.rest_posture is not None:
+        p.rest_posture = np.asarray(profile.rest_posture, dtype=float)
+    for key, value in overrides.items():
+        if not hasattr(p, key):
+            raise UnknownNameError(f"unknown locomotion parameter {key!r}")
+        setattr(p, key, value)
+    return p
+
+
+def make_locomotion(robot: str | RobotProfile = "hyq", stack: str = "S1", backend: str = "activeset",
+                    s1_weights=(1e6, 1e3), **overrides) -> LocomotionController:
+    """A LocomotionController for a robot profile ("hyq", "anymal_c" or a profile path)."""
+    model, profile = load_robot(robot)
+    key = str(stack).upper()
+    if key not in ("S1", "S3"):
+        raise UnknownNameError(f"stack must be 'S1' or 'S3', got {stack!r}")
+    settings = HqpSettings()
+    settings.backend = backend
+    ctrl = LocomotionController(model, locomotion_parameters(profile, **overrides), profile_gaits(profile),
+                                key, settings, profile.friction, float(s1_weights[0]), float(s1_weights[1]))
+    ctrl.profile = profile  # type: ignore[attr-defined]
+    return ctrl
+
+
+def command(vx=0.0, vy=0.0, yaw_rate=0.0, roll=0.0, pitch=0.0, yaw=0.0, height=-1.0,
+            step_height=-1.0) -> LocomotionCommand:
+    """A LocomotionCommand from keywords (m/s, rad/s, rad, m; height <= 0: nominal)."""
+    c = LocomotionCommand()
+    c.twist = np.array([vx, vy, yaw_rate], dtype=float)
+    c.rpy = np.array([roll, pitch, yaw], dtype=float)
+    c.height = float(height)
+    c.step_height = float(step_height)
+    return c
