@@ -74,6 +74,7 @@ NB_MODULE(_core, m) {
       .def("foot_drift", [](const RobotModel& r, int i) -> Eigen::Vector3d { return r.foot_drift(i); }, "foot"_a)
       .def("leg_joints", &RobotModel::leg_joints, "foot"_a)
       .def("hip_position_base", &RobotModel::hip_position_base, "foot"_a)
+      .def("com_base", &RobotModel::com_base, "q_joints"_a)
       .def("reference_kinematics", [](const RobotModel& r, const RefV& q) {
              if (q.size() != r.n_joints()) {
                throw DimensionError("q_joints must have size " + std::to_string(r.n_joints()) +
@@ -372,8 +373,12 @@ NB_MODULE(_core, m) {
         "Eq. 26 and 29 in the swing frame: (position, velocity) at swing phase s = f_sw t.");
   m.def("swing_frame_rotation", &swing_frame_rotation, "heading_world"_a, "terrain_roll"_a = 0.0,
         "terrain_pitch"_a = 0.0);
-  m.def("estimate_contact_force", &estimate_contact_force, "model"_a, "foot"_a, "tau_joints"_a,
-        "Eq. 18 on the model's current update: the foot's contact force in W [N].");
+  m.def("estimate_contact_force",
+        nb::overload_cast<const RobotModel&, int, const Eigen::Ref<const Vector>&>(&estimate_contact_force),
+        "model"_a, "foot"_a, "tau_joints"_a, "Eq. 18 on the model's current update: the foot's contact force in W [N].");
+  m.def("estimate_contact_force",
+        nb::overload_cast<const RobotModel&, int, const Eigen::Ref<const Vector>&, const Eigen::Ref<const Vector>&>(&estimate_contact_force),
+        "model"_a, "foot"_a, "tau_joints"_a, "qdd"_a, "Eq. 18 with the inertial term (M qdd)_leg.");
   m.def("estimate_base_height", &estimate_base_height, "model"_a, "stance"_a, "Eq. 16, 17 [m].");
 
   nb::enum_<LegPhase>(m, "LegPhase").value("STANCE", LegPhase::Stance).value("SWING", LegPhase::Swing);
@@ -409,7 +414,13 @@ NB_MODULE(_core, m) {
       .def_rw("swing_kd", &LocomotionParameters::swing_kd)
       .def_rw("nominal_posture", &LocomotionParameters::nominal_posture)
       .def_rw("rest_posture", &LocomotionParameters::rest_posture)
-      .def_rw("terrain_rpy", &LocomotionParameters::terrain_rpy);
+      .def_rw("terrain_rpy", &LocomotionParameters::terrain_rpy)
+      .def_rw("swing_impedance", &LocomotionParameters::swing_impedance)
+      .def_rw("min_stance_legs", &LocomotionParameters::min_stance_legs)
+      .def_rw("center_footholds_on_com", &LocomotionParameters::center_footholds_on_com)
+      .def_rw("contact_estimator_acceleration", &LocomotionParameters::contact_estimator_acceleration)
+      .def_rw("acceleration_filter_time", &LocomotionParameters::acceleration_filter_time)
+      .def_rw("carry_stance_lag", &LocomotionParameters::carry_stance_lag);
   nb::class_<LocomotionCommand>(m, "LocomotionCommand")
       .def(nb::init<>())
       .def_rw("twist", &LocomotionCommand::twist)
@@ -440,6 +451,8 @@ NB_MODULE(_core, m) {
       .def_prop_ro("walk_requested", &LocomotionController::walk_requested)
       .def_prop_ro("time", &LocomotionController::time)
       .def_prop_ro("gait", &LocomotionController::gait, nb::rv_policy::copy)
+      .def_prop_ro("gait_index", &LocomotionController::gait_index)
+      .def_prop_ro("gaits", &LocomotionController::gaits, nb::rv_policy::copy)
       .def_prop_ro("gait_phase", [](const LocomotionController& c) { return c.scheduler().phase(); })
       .def_prop_ro("gait_change_pending", [](const LocomotionController& c) { return c.scheduler().gait_change_pending(); })
       .def("leg_phase", &LocomotionController::leg_phase, "leg"_a)
@@ -466,7 +479,7 @@ NB_MODULE(_core, m) {
       .def_prop_ro("posture_task", [](LocomotionController& c) { return c.tasks().posture; })
       .def_prop_ro("contacts", [](LocomotionController& c) { return c.wbc().contacts_ptr(); })
       .def("log_fields", [](const LocomotionController& c) {
-             std::vector<std::string> f = {"mode", "gait_phase", "height_estimate", "height_reference",
+             std::vector<std::string> f = {"mode", "gait_index", "gait_phase", "height_estimate", "height_reference",
                                            "roll_reference", "pitch_reference", "yaw_reference"};
              const int nf = c.wbc().layout().n_feet, n = c.wbc().layout().nv - 6;
              const char* xyz[3] = {"x", "y", "z"};
@@ -485,13 +498,14 @@ NB_MODULE(_core, m) {
            }, "Names of the columns write_log fills, in order.")
       .def("write_log", [](const LocomotionController& c, nb::ndarray<double, nb::ndim<1>, nb::c_contig, nb::device::cpu> out) {
              const int nf = c.wbc().layout().n_feet, n = c.wbc().layout().nv - 6;
-             const size_t size = 7 + 3 * nf + 9 * nf + 3 * n + 6;
+             const size_t size = 8 + 3 * nf + 9 * nf + 3 * n + 6;
              if (out.shape(0) != size) {
                throw DimensionError("write_log: the row must have " + std::to_string(size) + " entries, got " +
                                     std::to_string(out.shape(0)));
              }
              double* o = out.data();
              *o++ = static_cast<double>(c.mode());
+             *o++ = static_cast<double>(c.gait_index());
              *o++ = c.scheduler().phase();
              *o++ = c.estimated_height();
              *o++ = c.height_reference();

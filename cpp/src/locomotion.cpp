@@ -145,6 +145,8 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
   q_ref_ = params_.nominal_posture;
   dq_ref_ = Vector::Zero(n_);
   ddq_ref_ = Vector::Zero(n_);
+  dq_prev_ = Vector::Zero(n_);
+  acc_filtered_ = Vector::Zero(model_->nv());
   q_blend_from_ = q_blend_to_ = params_.nominal_posture;
   tau_ = Vector::Zero(n_);
   tau_limit_ = model_->joint_torque_limit();
@@ -158,6 +160,13 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
   // when the trunk is level. Hips: the legs' first joints.
   model_->reference_kinematics(params_.nominal_posture, ref_feet_base_, ref_leg_jac_);
   virtual_footholds_ = ref_feet_base_;
+  // Centred on the centre of mass of the nominal posture, not on the base frame's origin (HyQ's
+  // is 3 cm ahead of it): with no CoM planning, a support polygon centred on the CoM is what
+  // keeps a three-legged crawl from falling towards the heavier end. A constant of the model.
+  const Eigen::Vector3d com = model_->com_base(params_.nominal_posture);
+  if (params_.center_footholds_on_com) {
+    for (int i = 0; i < nf_; ++i) virtual_footholds_.col(i).head<2>() += com.head<2>();
+  }
   hips_ = Matrix3X::Zero(3, nf_);
   for (int i = 0; i < nf_; ++i) hips_.col(i) = model_->hip_position_base(i);
   height_ref_ = params_.nominal_height;
@@ -221,6 +230,14 @@ void LocomotionController::set_gait(const std::string& name) {
   throw UnknownNameError("unknown gait '" + name + "'; gaits are: " + known);
 }
 
+int LocomotionController::gait_index() const {
+  const std::string& name = scheduler_.gait().name;
+  for (size_t i = 0; i < gaits_.size(); ++i) {
+    if (gaits_[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 void LocomotionController::set_gait_timing(double cycle_time, double duty_factor) {
   scheduler_.set_timing(cycle_time, duty_factor);
 }
@@ -246,18 +263,62 @@ void LocomotionController::liftoff(int leg) {
 
 void LocomotionController::touchdown(int leg, bool timed_out) {
   Leg& l = legs_[leg];
+  // The base's horizontal lag behind the stance legs' references (their mean foot reference
+  // error), carried over to the landing leg: the support exchange keeps the stance reference's
+  // memory instead of resetting it, so the mean speed follows the command. Relative only: no
+  // base position is estimated.
+  Eigen::Vector3d lag = Eigen::Vector3d::Zero();
+  int n_stance = 0;
+  if (params_.carry_stance_lag) {
+    model_->reference_kinematics(q_ref_, ref_feet_base_, ref_leg_jac_);
+    const Eigen::Matrix3d& R = model_->rotation_base_to_world();
+    for (int i = 0; i < nf_; ++i) {
+      if (i == leg || legs_[i].phase != LegPhase::Stance) continue;
+      lag += R * ref_feet_base_.col(i) - model_->foot_position_world(i);
+      ++n_stance;
+    }
+  }
   l.phase = LegPhase::Stance;
   l.time_in_phase = 0.0;
   l.since_touchdown = 0.0;
   ++touchdowns_;
   if (timed_out) ++late_touchdowns_;
   copy_leg_measured(leg);
+  if (n_stance > 0) {
+    lag /= n_stance;
+    lag.z() = 0.0;
+    const double norm = lag.norm();
+    if (norm > 0.1) lag *= 0.1 / norm;
+    const auto& joints = model_->leg_joints(leg);
+    const auto J = model_->foot_jacobian(leg);
+    Eigen::Matrix3d Jl;
+    for (int k = 0; k < 3; ++k) Jl.col(k) = J.col(6 + joints[k]);
+    const Eigen::Matrix3d A = Jl * Jl.transpose() + 1e-6 * Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d dq = Jl.transpose() * A.llt().solve(lag);
+    for (int k = 0; k < 3; ++k) q_ref_(joints[k]) += dq(k);
+  }
 }
 
 void LocomotionController::estimate() {
+  // Measured accelerations for Eq. 18: first-order low-pass of the velocity differences.
+  if (have_previous_) {
+    const double a = params_.dt / (params_.dt + params_.acceleration_filter_time);
+    const Eigen::Vector3d gyro = model_->v().segment<3>(3);
+    acc_filtered_.segment<3>(3) += a * ((gyro - gyro_prev_) / params_.dt - acc_filtered_.segment<3>(3));
+    acc_filtered_.tail(n_) += a * ((dq_ - dq_prev_) / params_.dt - acc_filtered_.tail(n_));
+  }
+  gyro_prev_ = model_->v().segment<3>(3);
+  dq_prev_ = dq_;
+  have_previous_ = true;
+
   const Eigen::Vector3d normal = contacts_->parameters(0).normal;
   for (int i = 0; i < nf_; ++i) {
-    forces_est_.col(i) = estimate_contact_force(*model_, i, tau_meas_);  // Eq. 18
+    // Eq. 18, with the acceleration term of footnote 12 (filtered encoder and gyro
+    // differences; the base's linear acceleration, unknown, is taken as zero): the light, fast
+    // swing legs of a trot otherwise read tens of newtons of inertia as contact.
+    forces_est_.col(i) = params_.contact_estimator_acceleration
+                             ? estimate_contact_force(*model_, i, tau_meas_, acc_filtered_)
+                             : estimate_contact_force(*model_, i, tau_meas_);
     legs_[i].contact = forces_est_.col(i).dot(normal) > params_.contact_threshold;
     stance_flags_[i] = legs_[i].phase == LegPhase::Stance;
   }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <pinocchio/algorithm/center-of-mass.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
@@ -261,6 +262,12 @@ void RobotModel::reference_kinematics(const Eigen::Ref<const Vector>& q_joints,
       leg_jacobians.block<3, 1>(3 * i, k) = impl_->ref_jac6.block<3, 1>(0, 6 + leg[k]);
     }
   }
+}
+
+Eigen::Vector3d RobotModel::com_base(const Eigen::Ref<const Vector>& q_joints) const {
+  detail::check_vector(q_joints, n_joints(), "q_joints");
+  impl_->ref_q.tail(n_joints()) = q_joints;
+  return pinocchio::centerOfMass(impl_->model, *impl_->ref_data, impl_->ref_q);
 }
 
 void RobotModel::inverse_dynamics(const Eigen::Ref<const Vector>& a,

@@ -183,17 +183,21 @@ Eigen::Matrix3d swing_frame_rotation(double heading, double roll, double pitch) 
   return Rz * Ry * Rx;
 }
 
-Eigen::Vector3d estimate_contact_force(const RobotModel& model, int foot,
-                                       const Eigen::Ref<const Vector>& tau) {
+namespace {
+Eigen::Vector3d contact_force_impl(const RobotModel& model, int foot,
+                                   const Eigen::Ref<const Vector>& tau,
+                                   const Eigen::Ref<const Vector>* qdd) {
   const auto& leg = model.leg_joints(foot);
   const auto J = model.foot_jacobian(foot);
   const auto& h = model.nonlinear_effects();
+  const auto& M = model.mass_matrix();
   if (leg.size() == 3) {
     Eigen::Matrix3d Jl;
     Eigen::Vector3d r;
     for (int k = 0; k < 3; ++k) {
       Jl.col(k) = J.col(6 + leg[k]);
       r(k) = tau(leg[k]) - h(6 + leg[k]);
+      if (qdd) r(k) -= M.row(6 + leg[k]).dot(*qdd);
     }
     // J_l^T F = -(tau - h); solve with a pivoting LU, least squares if singular.
     Eigen::FullPivLU<Eigen::Matrix3d> lu(Jl.transpose());
@@ -207,8 +211,25 @@ Eigen::Vector3d estimate_contact_force(const RobotModel& model, int foot,
   for (int j = 0; j < k; ++j) {
     JtT.row(j) = J.col(6 + leg[j]).transpose();
     r(j) = tau(leg[j]) - h(6 + leg[j]);
+    if (qdd) r(j) -= M.row(6 + leg[j]).dot(*qdd);
   }
   return -(JtT.completeOrthogonalDecomposition().solve(r));
+}
+}  // namespace
+
+Eigen::Vector3d estimate_contact_force(const RobotModel& model, int foot,
+                                       const Eigen::Ref<const Vector>& tau) {
+  return contact_force_impl(model, foot, tau, nullptr);
+}
+
+Eigen::Vector3d estimate_contact_force(const RobotModel& model, int foot,
+                                       const Eigen::Ref<const Vector>& tau,
+                                       const Eigen::Ref<const Vector>& qdd) {
+  if (qdd.size() != model.nv()) {
+    throw DimensionError("qdd must have size nv = " + std::to_string(model.nv()) + ", got " +
+                         std::to_string(qdd.size()));
+  }
+  return contact_force_impl(model, foot, tau, &qdd);
 }
 
 double estimate_base_height(const RobotModel& model, const std::vector<bool>& stance) {

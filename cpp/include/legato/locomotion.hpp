@@ -59,6 +59,14 @@ struct LocomotionParameters {
   /// A lift-off waits while it would leave fewer legs than this in stance (a late touch-down
   /// then delays the next swings instead of dropping the robot).
   int min_stance_legs = 2;
+  /// Eq. 18 with the inertial term (footnote 12), from filtered encoder and gyro differences.
+  bool contact_estimator_acceleration = true;
+  double acceleration_filter_time = 0.01;  ///< its low-pass time constant [s]
+  /// At touch-down, the landing leg's reference inherits the stance legs' mean horizontal
+  /// tracking error (the base's lag), so a support exchange does not reset it.
+  bool carry_stance_lag = true;
+  /// Virtual footholds (Fig. 6) centred on the nominal posture's centre of mass.
+  bool center_footholds_on_com = true;
   double stance_kp = 500.0, stance_kd = 20.0;       ///< postural gains in stance (Sec. 5)
   double swing_kp = 300.0;                          ///< postural Kp in swing
   Eigen::Vector3d swing_kd = Eigen::Vector3d(8.0, 12.0, 5.0);  ///< per leg joint (HAA, HFE, KFE)
@@ -117,6 +125,9 @@ class LocomotionController {
   bool walk_requested() const { return walk_requested_; }
   double time() const { return time_; }
   const Gait& gait() const { return scheduler_.gait(); }
+  /// Index of the current gait in the constructor's list.
+  int gait_index() const;
+  const std::vector<Gait>& gaits() const { return gaits_; }
   const GaitScheduler& scheduler() const { return scheduler_; }
   LegPhase leg_phase(int leg) const { return legs_[leg].phase; }
   double swing_phase(int leg) const { return legs_[leg].s; }
@@ -190,6 +201,9 @@ class LocomotionController {
   Matrix ref_leg_jac_;
   Vector q_, dq_, tau_meas_, q_ref_, dq_ref_, ddq_ref_, q_blend_from_, q_blend_to_, tau_, tau_limit_, kp_, kd_;
   Eigen::Vector3d rpy_ref_ = Eigen::Vector3d::Zero(), rpy_offset_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_prev_ = Eigen::Vector3d::Zero();
+  Vector dq_prev_, acc_filtered_;
+  bool have_previous_ = false;
   bool capture_start_ = true;
   double yaw_ref_ = 0.0, height_est_ = 0.0, height_ref_ = 0.0;
   bool yaw_initialized_ = false;

@@ -112,6 +112,9 @@ class RobotModel {
   void reference_kinematics(const Eigen::Ref<const Vector>& q_joints, Eigen::Ref<Matrix3X> feet_base,
                             Eigen::Ref<Matrix> leg_jacobians) const;
 
+  /// Centre of mass in the base frame [m] at joint positions q_joints (uses the second data).
+  Eigen::Vector3d com_base(const Eigen::Ref<const Vector>& q_joints) const;
+
   /// Inverse dynamics with contact forces: tau = M a + h - Jc^T F, all nv rows.
   void inverse_dynamics(const Eigen::Ref<const Vector>& a, const Eigen::Ref<const Vector>& forces,
                         Eigen::Ref<Vector> tau) const;

@@ -101,6 +101,12 @@ Eigen::Matrix3d swing_frame_rotation(double heading_world, double terrain_roll, 
 /// Uses the model's current update. A singular leg Jacobian gives a least-squares force.
 Eigen::Vector3d estimate_contact_force(const RobotModel& model, int foot,
                                        const Eigen::Ref<const Vector>& tau_joints);
+/// Eq. 18 with the acceleration term (footnote 12): F = -J_c^-T (tau - h - (M qdd)_leg), with
+/// qdd (nv) the accelerations that produced tau. The controller passes its own solution qdd*
+/// of the tick that computed the measured torques: no differentiated encoders, no filter.
+Eigen::Vector3d estimate_contact_force(const RobotModel& model, int foot,
+                                       const Eigen::Ref<const Vector>& tau_joints,
+                                       const Eigen::Ref<const Vector>& qdd);
 
 /// Eq. 16 and 17: the base height above the stance feet, -mean(H x_ci,z) over the feet whose
 /// flag is set [m]. Returns NaN when no foot is in stance.
