@@ -420,7 +420,8 @@ NB_MODULE(_core, m) {
       .def_rw("center_footholds_on_com", &LocomotionParameters::center_footholds_on_com)
       .def_rw("contact_estimator_acceleration", &LocomotionParameters::contact_estimator_acceleration)
       .def_rw("acceleration_filter_time", &LocomotionParameters::acceleration_filter_time)
-      .def_rw("carry_stance_lag", &LocomotionParameters::carry_stance_lag);
+      .def_rw("carry_stance_lag", &LocomotionParameters::carry_stance_lag)
+      .def_rw("torque_limits", &LocomotionParameters::torque_limits);
   nb::class_<LocomotionCommand>(m, "LocomotionCommand")
       .def(nb::init<>())
       .def_rw("twist", &LocomotionCommand::twist)

@@ -1,9 +1,46 @@
-"""The README's demo runs and prints a standing solve for each stack."""
+"""The README's commands: `legato demo` (HyQ trotting), `legato run`, `legato wbc-demo`."""
+import json
+
+import numpy as np
+
 from legato.cli import main
+from legato.sim.runner import RunLog
 
 
-def test_demo_prints_standing_solves(capsys):
-    assert main(["demo"]) == 0
+def test_demo_trots_and_writes_its_log(capsys, tmp_path):
+    log_path = tmp_path / "demo.npz"
+    assert main(["demo", "--duration", "4", "--log", str(log_path)]) == 0
+    out = capsys.readouterr().out
+    assert "== hyq, stack S1: 4.0 s walking" in out
+    assert "falls              none" in out
+    log = RunLog.load(log_path)
+    summary = json.loads(log_path.with_suffix(".json").read_text())
+    assert summary["mean_velocity"]["vx"] > 0.2
+    assert log.arrays["qpos"][-1, 0] > 0.8  # walked forward
+
+
+def test_run_with_a_command_file_and_csv_log(capsys, tmp_path):
+    cmd = tmp_path / "cmd.json"
+    cmd.write_text(json.dumps([{"t": 0.0, "gait": "trot", "walk": True, "vy": 0.15},
+                               {"t": 1.5, "vy": 0.0, "yaw_rate": 0.3}]))
+    out_dir = tmp_path / "csv"
+    assert main(["run", "--robot", "anymal_c", "--duration", "3", "--commands", str(cmd),
+                 "--log", str(out_dir), "--quiet"]) == 0
+    assert (out_dir / "summary.json").is_file()
+    cmd_log = np.loadtxt(out_dir / "command.csv", delimiter=",", skiprows=1)
+    t = cmd_log[:, 0]
+    assert cmd_log[t > 3.1, 2].max() == 0.15 and cmd_log[t > 4.6, 3].min() == 0.3  # vy, then yaw rate
+
+
+def test_viewer_without_display_is_a_clear_error(capsys, monkeypatch):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    assert main(["run", "--viewer", "--duration", "1"]) == 2
+    assert "no display" in capsys.readouterr().err
+
+
+def test_wbc_demo_prints_standing_solves(capsys):
+    assert main(["wbc-demo"]) == 0
     out = capsys.readouterr().out
     assert "stack S3" in out and "stack S1" in out
     assert out.count("status: OK") == 2

@@ -88,10 +88,18 @@ static void check_parameters(const LocomotionParameters& p, int n) {
   detail::check_finite(p.terrain_rpy, "LocomotionParameters.terrain_rpy");
 }
 
-static Stack make_stack(const StandardTasks& tasks, const std::string& stack, double wc, double wo) {
-  if (stack == "S1" || stack == "s1") return tasks.s1(wc, wo, 1.0);
-  if (stack == "S3" || stack == "s3") return tasks.s3();
-  throw UnknownNameError("stack must be 'S1' or 'S3', got '" + stack + "'");
+static Stack make_stack(const StandardTasks& tasks, const std::string& stack, double wc, double wo,
+                        const std::shared_ptr<TorqueLimitsConstraint>& torque_limits) {
+  Stack s;
+  if (stack == "S1" || stack == "s1") {
+    s = tasks.s1(wc, wo, 1.0);
+  } else if (stack == "S3" || stack == "s3") {
+    s = tasks.s3();
+  } else {
+    throw UnknownNameError("stack must be 'S1' or 'S3', got '" + stack + "'");
+  }
+  if (torque_limits) s = s << torque_limits;
+  return s;
 }
 
 LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
@@ -130,7 +138,9 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
   tasks_.orientation->set_gains(Eigen::Vector3d::Constant(params_.orientation_kp),
                                 Eigen::Vector3d::Constant(params_.orientation_kd));
   tasks_.joint_acceleration = std::make_shared<JointAccelerationBounds>(*model_, params_.joint_acceleration_limit);
-  wbc_ = std::make_unique<WholeBodyController>(model_, contacts_, make_stack(tasks_, stack, wc, wo), settings);
+  if (params_.torque_limits) torque_limits_ = std::make_shared<TorqueLimitsConstraint>(*model_);
+  wbc_ = std::make_unique<WholeBodyController>(model_, contacts_,
+                                               make_stack(tasks_, stack, wc, wo, torque_limits_), settings);
 
   legs_.resize(nf_);
   plans_.resize(nf_);

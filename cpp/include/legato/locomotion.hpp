@@ -62,6 +62,11 @@ struct LocomotionParameters {
   /// Eq. 18 with the inertial term (footnote 12), from filtered encoder and gyro differences.
   bool contact_estimator_acceleration = true;
   double acceleration_filter_time = 0.01;  ///< its low-pass time constant [s]
+  /// The URDF's effort limits as a hard constraint of every level. Off by default: with the
+  /// dynamics, friction and force bounds also hard, the QP becomes infeasible at some support
+  /// exchanges (measured: HyQ's trot then falls); the output is clipped to the limits instead,
+  /// and `saturated_ticks` counts it.
+  bool torque_limits = false;
   /// At touch-down, the landing leg's reference inherits the stance legs' mean horizontal
   /// tracking error (the base's lag), so a support exchange does not reset it.
   bool carry_stance_lag = true;
@@ -186,6 +191,7 @@ class LocomotionController {
   GaitScheduler scheduler_;
   std::shared_ptr<ContactSet> contacts_;
   StandardTasks tasks_;
+  std::shared_ptr<TorqueLimitsConstraint> torque_limits_;
   std::unique_ptr<WholeBodyController> wbc_;
   int n_, nf_;
 

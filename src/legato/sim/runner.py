@@ -175,8 +175,9 @@ class RunLog:
             (path / "summary.json").write_text(json.dumps(self.summary, indent=2))
             (path / "meta.json").write_text(json.dumps(self.meta, indent=2))
             return path
+        # float32 on disk (7 significant digits) halves the size; t stays float64.
         np.savez_compressed(
-            path, t=self.t, **self.arrays,
+            path, t=self.t, **{k: v.astype(np.float32) for k, v in self.arrays.items()},
             columns=json.dumps(self.columns), summary=json.dumps(self.summary), meta=json.dumps(self.meta),
         )
         return path
@@ -479,7 +480,13 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, bad_contacts, wall
     falls = bool((np.abs(rpy[:, 0]) > 1.0).any() or (np.abs(rpy[:, 1]) > 1.0).any())
     trunk_contact_ticks = int((bad_contacts[walk] > 0).sum())
     stand_ok = (c[:, col("mode")] == 2) | (c[:, col("mode")] == 3)  # Standing or Walking
-    height_err = qpos[:, 2] - c[:, col("height_reference")]
+    # Ground truth of Eq. 17's quantity: the base above the feet that are in contact (MuJoCo).
+    feet_z = arrays["feet"].reshape(len(t), -1, 3)[:, :, 2]
+    in_contact = arrays["contact_forces"].reshape(len(t), -1, 3)[:, :, 2] > 1.0
+    with np.errstate(invalid="ignore", divide="ignore"):
+        support_z = np.where(in_contact, feet_z, 0.0).sum(axis=1) / in_contact.sum(axis=1)
+    height_err = qpos[:, 2] - support_z - c[:, col("height_reference")]
+    height_err = np.where(np.isfinite(height_err), height_err, 0.0)
 
     def stats(x):
         return {"mean": float(np.mean(x)), "mean_abs": float(np.mean(np.abs(x))), "max_abs": float(np.max(np.abs(x)))}
@@ -503,8 +510,8 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, bad_contacts, wall
         "late_touchdowns": int(ctrl.late_touchdowns),
         "touchdowns": int(ctrl.touchdowns),
         "saturated_ticks": int(ctrl.saturated_ticks),
-        "wbc_failed_ticks": int((c[:, col("wbc_status")] == 2).sum()),
-        "wbc_degraded_ticks": int((c[:, col("wbc_status")] == 1).sum()),
+        "wbc_failed_ticks": int(((c[:, col("wbc_status")] == 2) & (c[:, col("mode")] != 0)).sum()),
+        "wbc_degraded_ticks": int(((c[:, col("wbc_status")] == 1) & (c[:, col("mode")] != 0)).sum()),
         "controller_us": {"median": float(np.median(ctrl_times[walk])), "p99": float(np.percentile(ctrl_times[walk], 99)),
                           "max": float(ctrl_times[walk].max())},
         "wall_s": float(wall),
