@@ -158,6 +158,7 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
   dq_prev_ = Vector::Zero(n_);
   acc_filtered_ = Vector::Zero(model_->nv());
   q_blend_from_ = q_blend_to_ = params_.nominal_posture;
+  rest_ = params_.rest_posture.size() ? params_.rest_posture : params_.nominal_posture;
   tau_ = Vector::Zero(n_);
   tau_limit_ = model_->joint_torque_limit();
   for (int j = 0; j < n_; ++j) {
@@ -560,9 +561,9 @@ const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4
       const bool up = mode_ == LocomotionMode::StandingUp;
       if (capture_start_) {
         q_blend_from_ = q_;
-        q_blend_to_ = up ? params_.nominal_posture
-                         : (params_.rest_posture.size() ? params_.rest_posture : q_blend_from_);
-        if (up && params_.rest_posture.size() == 0) params_.rest_posture = q_;
+        // Down to the profile's rest posture, or to the posture the robot stood up from.
+        if (up && params_.rest_posture.size() == 0) rest_ = q_;
+        q_blend_to_ = up ? params_.nominal_posture : rest_;
         capture_start_ = false;
         mode_time_ = 0.0;
       }

@@ -4,11 +4,14 @@
 // EIGEN_RUNTIME_NO_MALLOC, so an Eigen allocation in our own code aborts with its location.
 #include <cstdio>
 #include <cstdlib>
+#include <cmath>
 #include <cstring>
+#include <string>
 #include <random>
 #include <execinfo.h>
 #include <unistd.h>
 
+#include "legato/locomotion.hpp"
 #include "legato/whole_body_controller.hpp"
 
 extern "C" {
@@ -174,6 +177,63 @@ int run(const char* urdf, bool use_s3) {
   return 0;
 }
 
+/// The whole locomotion tick (estimators, scheduler, planner, trajectories, CLIK, WBC) through
+/// stand-up, walking (trot, then a switch to crawl), command changes and stand-down. The plant
+/// is synthetic: the measured state follows the references with noise, the measured torques are
+/// the last output, so swings end by the touch-down timeout as well as by contact.
+int run_locomotion(const char* urdf, const char* stack) {
+  using namespace legato;
+  auto model = RobotModel::from_urdf_file(urdf, {"lf_foot", "rf_foot", "lh_foot", "rh_foot"});
+  LocomotionParameters p;
+  p.nominal_posture = Vector(12);
+  p.nominal_posture << -0.2, 0.75, -1.5, -0.2, -0.75, 1.5, -0.2, 0.75, -1.5, -0.2, -0.75, 1.5;
+  p.stand_up_time = 0.3;
+  p.stand_down_time = 0.3;
+  std::vector<Gait> gaits = {Gait::trot(0.8, 0.65), Gait::crawl(1.6, 0.8)};
+  LocomotionController loco(model, p, gaits, stack);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  Eigen::Vector4d quat(0, 0, 0, 1);
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();
+  Vector q = p.nominal_posture, dq = Vector::Zero(12), tau = Vector::Zero(12);
+  LocomotionCommand cmd;
+  auto tick = [&](int i) {
+    for (int j = 0; j < 12; ++j) {
+      q[j] = loco.joint_reference()[j] + 0.01 * noise(rng);
+      dq[j] = loco.joint_velocity_reference()[j] + 0.05 * noise(rng);
+      tau[j] = loco.torques()[j] + 0.5 * noise(rng);
+    }
+    for (int k = 0; k < 3; ++k) gyro[k] = 0.02 * noise(rng);
+    quat << 0.01 * noise(rng), 0.01 * noise(rng), 0.01 * noise(rng), 1.0;
+    cmd.twist << 0.3 * std::sin(i * 1e-3), 0.1, 0.2 * std::cos(i * 1e-3);
+    cmd.rpy << 0.05, -0.05, 0.0;
+    cmd.height = 0.55 + 0.02 * std::sin(i * 2e-3);
+    loco.set_command(cmd);
+    if (i == 400) loco.start_walking();
+    if (i == 2500) loco.set_gait("crawl");
+    if (i == 5000) loco.stand_down();
+    loco.update(quat, gyro, q, dq, tau);
+  };
+  loco.update(quat, gyro, q, dq, tau);  // Idle
+  loco.stand_up();
+  for (int i = 0; i < 20; ++i) tick(i);
+  arm(true);
+  int walking = 0, swings = 0;
+  for (int i = 20; i < 6000; ++i) {
+    tick(i);
+    walking += loco.mode() == LocomotionMode::Walking ? 1 : 0;
+    for (int f = 0; f < 4; ++f) swings += loco.leg_phase(f) == LegPhase::Swing ? 1 : 0;
+  }
+  arm(false);
+  const bool ok = g_allocations == 0 && g_solver_allocations == 0 && walking > 3000 && swings > 1000 &&
+                  loco.mode() == LocomotionMode::Down && loco.gait().name == "crawl";
+  std::printf("locomotion %s: %d walking ticks, %d leg-swing ticks, %d touch-downs (%d by timeout), "
+              "final mode %s, gait %s; heap allocations: %ld\n",
+              stack, walking, swings, loco.touchdowns(), loco.late_touchdowns(), to_string(loco.mode()),
+              loco.gait().name.c_str(), static_cast<long>(g_allocations + g_solver_allocations));
+  return ok ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -186,6 +246,13 @@ int main(int argc, char** argv) {
   g_solver_allocations = 0;
   g_solver_ticks_allocating = 0;
   rc |= run(argv[1], true);
+  for (const char* stack : {"S1", "S3"}) {
+    g_allocations = 0;
+    g_solver_allocations = 0;
+    if (!std::getenv("LEGATO_BACKEND") || std::string(std::getenv("LEGATO_BACKEND")) == "activeset") {
+      rc |= run_locomotion(argv[1], stack);
+    }
+  }
   std::printf(rc == 0 ? "no_alloc: PASS\n" : "no_alloc: FAIL\n");
   return rc;
 }

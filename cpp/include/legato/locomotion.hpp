@@ -208,7 +208,7 @@ class LocomotionController {
   Vector q_, dq_, tau_meas_, q_ref_, dq_ref_, ddq_ref_, q_blend_from_, q_blend_to_, tau_, tau_limit_, kp_, kd_;
   Eigen::Vector3d rpy_ref_ = Eigen::Vector3d::Zero(), rpy_offset_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyro_prev_ = Eigen::Vector3d::Zero();
-  Vector dq_prev_, acc_filtered_;
+  Vector dq_prev_, acc_filtered_, rest_;
   bool have_previous_ = false;
   bool capture_start_ = true;
   double yaw_ref_ = 0.0, height_est_ = 0.0, height_ref_ = 0.0;
