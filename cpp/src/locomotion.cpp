@@ -55,6 +55,8 @@ static void check_parameters(const LocomotionParameters& p, int n) {
   detail::check_positive(p.stand_down_time, "LocomotionParameters.stand_down_time");
   detail::check_positive(p.nominal_height, "LocomotionParameters.nominal_height");
   detail::check_positive(p.height_rate, "LocomotionParameters.height_rate");
+  detail::check_positive(p.linear_acceleration_limit, "LocomotionParameters.linear_acceleration_limit");
+  detail::check_positive(p.yaw_acceleration_limit, "LocomotionParameters.yaw_acceleration_limit");
   detail::check_positive(p.orientation_rate, "LocomotionParameters.orientation_rate");
   detail::check_positive(p.stance_kp, "LocomotionParameters.stance_kp");
   detail::check_positive(p.stance_kd, "LocomotionParameters.stance_kd");
@@ -384,14 +386,14 @@ void LocomotionController::plan_swings() {
   const double hs = command_.step_height >= 0.0 ? command_.step_height : params_.step_height;
   const Eigen::Matrix3d& R_wh = model_->rotation_horizontal_to_world();
   const double yaw = model_->base_yaw();
-  const Eigen::Vector2d v(command_.twist.x(), command_.twist.y());
+  const Eigen::Vector2d v(twist_.x(), twist_.y());
   for (int i = 0; i < nf_; ++i) {
     Leg& l = legs_[i];
     if (l.phase != LegPhase::Swing) continue;
     const Eigen::Vector3d origin_h = R_wh.transpose() * l.origin;
     // Eq. 19 to 25, re-planned every tick from the current command and base yaw.
     FootholdPlan& p = plans_[i];
-    p = plan_foothold(v, command_.twist.z(), f_sw, hips_.col(i).head<2>(),
+    p = plan_foothold(v, twist_.z(), f_sw, hips_.col(i).head<2>(),
                       virtual_footholds_.col(i).head<2>(), origin_h.head<2>());
     if (p.length < 1e-6 && std::isfinite(l.heading)) p.heading = wrap_angle(l.heading - yaw);
     const double heading_w = wrap_angle(p.heading + yaw);
@@ -415,7 +417,7 @@ void LocomotionController::clik() {
   const Eigen::Matrix3d& R_wh = model_->rotation_horizontal_to_world();
   const double P = params_.clik_gain;
   const bool walking = mode_ == LocomotionMode::Walking;
-  const Eigen::Vector3d twist = walking ? command_.twist : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d twist = walking ? twist_ : Eigen::Vector3d::Zero();
   // Desired base angular velocity in the base frame (the references' rotation).
   const Eigen::Vector3d omega_b = R_wb.transpose() * Eigen::Vector3d(0.0, 0.0, twist.z());
   // Eq. 31, 32: the stance feet move against the desired height change.
@@ -508,7 +510,7 @@ void LocomotionController::set_references() {
   // Trunk orientation: commanded roll and pitch, the yaw integrated from the yaw-rate command
   // and kept within a window of the measured yaw (no wind-up when the robot cannot follow).
   const double yaw = model_->base_yaw();
-  const double yaw_rate = mode_ == LocomotionMode::Walking ? command_.twist.z() : 0.0;
+  const double yaw_rate = mode_ == LocomotionMode::Walking ? twist_.z() : 0.0;
   if (!yaw_initialized_) {
     yaw_ref_ = yaw;
     yaw_initialized_ = true;
@@ -591,6 +593,17 @@ const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4
       if (mode_ == LocomotionMode::Standing && walk_requested_) {
         mode_ = LocomotionMode::Walking;
         mode_time_ = 0.0;
+      }
+      // The twist in use follows the command within acceleration limits (a step command from
+      // standstill otherwise asks the first stride for the full speed).
+      {
+        const Eigen::Vector3d target = mode_ == LocomotionMode::Walking && walk_requested_
+                                           ? command_.twist : Eigen::Vector3d::Zero();
+        const double a_lin = params_.linear_acceleration_limit * params_.dt;
+        const double a_yaw = params_.yaw_acceleration_limit * params_.dt;
+        twist_.x() = rate_limit(twist_.x(), target.x(), a_lin);
+        twist_.y() = rate_limit(twist_.y(), target.y(), a_lin);
+        twist_.z() = rate_limit(twist_.z(), target.z(), a_yaw);
       }
       if (mode_ == LocomotionMode::Walking) {
         advance_legs();

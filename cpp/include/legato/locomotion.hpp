@@ -52,6 +52,8 @@ struct LocomotionParameters {
   double orientation_kp = 1000.0, orientation_kd = 100.0;  ///< trunk task gains (Sec. 5)
   double joint_acceleration_limit = 500.0;  ///< q̈ bound [rad/s^2] (Table 2)
   double height_rate = 0.1;          ///< height command rate limit [m/s]
+  double linear_acceleration_limit = 0.5;  ///< on the commanded vx, vy [m/s^2]
+  double yaw_acceleration_limit = 1.0;     ///< on the commanded yaw rate [rad/s^2]
   double orientation_rate = 0.5;     ///< roll, pitch, yaw offset command rate limit [rad/s]
   /// Swing gains as joint impedances [N m/rad, N m s/rad]: pre-multiplied by the inverse of the
   /// leg's inertia block (Sec. 4.1, 5, Appendix A). False: acceleration gains as in Eq. 9.
@@ -116,6 +118,8 @@ class LocomotionController {
   // --- commands ---
   void set_command(const LocomotionCommand& command);  ///< checks finiteness and ranges
   const LocomotionCommand& command() const { return command_; }
+  /// The twist in use: the command's, within the acceleration limits.
+  const Eigen::Vector3d& twist() const { return twist_; }
   void stand_up();    ///< from Idle, Down or StandingDown
   void stand_down();  ///< from Standing (or Walking: stops walking first)
   void start_walking();  ///< from Standing (or queued while StandingUp)
@@ -208,6 +212,7 @@ class LocomotionController {
   Vector q_, dq_, tau_meas_, q_ref_, dq_ref_, ddq_ref_, q_blend_from_, q_blend_to_, tau_, tau_limit_, kp_, kd_;
   Eigen::Vector3d rpy_ref_ = Eigen::Vector3d::Zero(), rpy_offset_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyro_prev_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d twist_ = Eigen::Vector3d::Zero();  ///< rate-limited command twist
   Vector dq_prev_, acc_filtered_, rest_;
   bool have_previous_ = false;
   bool capture_start_ = true;
