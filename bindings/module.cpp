@@ -407,6 +407,8 @@ NB_MODULE(_core, m) {
       .def_rw("orientation_kd", &LocomotionParameters::orientation_kd)
       .def_rw("joint_acceleration_limit", &LocomotionParameters::joint_acceleration_limit)
       .def_rw("height_rate", &LocomotionParameters::height_rate)
+      .def_rw("height_estimate_rate", &LocomotionParameters::height_estimate_rate)
+      .def_rw("max_height_correction", &LocomotionParameters::max_height_correction)
       .def_rw("linear_acceleration_limit", &LocomotionParameters::linear_acceleration_limit)
       .def_rw("yaw_acceleration_limit", &LocomotionParameters::yaw_acceleration_limit)
       .def_rw("orientation_rate", &LocomotionParameters::orientation_rate)
@@ -423,7 +425,10 @@ NB_MODULE(_core, m) {
       .def_rw("contact_estimator_acceleration", &LocomotionParameters::contact_estimator_acceleration)
       .def_rw("acceleration_filter_time", &LocomotionParameters::acceleration_filter_time)
       .def_rw("carry_stance_lag", &LocomotionParameters::carry_stance_lag)
-      .def_rw("torque_limits", &LocomotionParameters::torque_limits);
+      .def_rw("torque_limits", &LocomotionParameters::torque_limits)
+      .def_rw("terrain_estimation", &LocomotionParameters::terrain_estimation)
+      .def_rw("terrain_filter_time", &LocomotionParameters::terrain_filter_time)
+      .def_rw("terrain_max_inclination", &LocomotionParameters::terrain_max_inclination);
   nb::class_<LocomotionCommand>(m, "LocomotionCommand")
       .def(nb::init<>())
       .def_rw("twist", &LocomotionCommand::twist)
@@ -471,6 +476,7 @@ NB_MODULE(_core, m) {
       .def_prop_ro("joint_reference", &LocomotionController::joint_reference, nb::rv_policy::reference_internal)
       .def_prop_ro("joint_velocity_reference", &LocomotionController::joint_velocity_reference, nb::rv_policy::reference_internal)
       .def_prop_ro("orientation_reference_rpy", &LocomotionController::orientation_reference_rpy, nb::rv_policy::copy)
+      .def_prop_ro("terrain_inclination", &LocomotionController::terrain_inclination, nb::rv_policy::copy)
       .def_prop_ro("torques", &LocomotionController::torques, nb::rv_policy::reference_internal)
       .def_prop_ro("late_touchdowns", &LocomotionController::late_touchdowns)
       .def_prop_ro("touchdowns", &LocomotionController::touchdowns)
@@ -497,12 +503,12 @@ NB_MODULE(_core, m) {
              for (int j = 0; j < n; ++j) f.push_back("dq_reference_" + std::to_string(j));
              for (int j = 0; j < n; ++j) f.push_back("tau_" + std::to_string(j));
              for (const char* s : {"wbc_status", "time_total_us", "time_wpg_us", "time_wbc_us",
-                                   "time_model_us", "time_qp_solve_us"}) f.push_back(s);
+                                   "time_model_us", "time_qp_solve_us", "terrain_roll", "terrain_pitch"}) f.push_back(s);
              return f;
            }, "Names of the columns write_log fills, in order.")
       .def("write_log", [](const LocomotionController& c, nb::ndarray<double, nb::ndim<1>, nb::c_contig, nb::device::cpu> out) {
              const int nf = c.wbc().layout().n_feet, n = c.wbc().layout().nv - 6;
-             const size_t size = 8 + 3 * nf + 9 * nf + 3 * n + 6;
+             const size_t size = 8 + 3 * nf + 9 * nf + 3 * n + 8;
              if (out.shape(0) != size) {
                throw DimensionError("write_log: the row must have " + std::to_string(size) + " entries, got " +
                                     std::to_string(out.shape(0)));
@@ -530,5 +536,7 @@ NB_MODULE(_core, m) {
              *o++ = c.timings().wbc_us;
              *o++ = c.wbc().timings().model_update_us;
              *o++ = c.wbc().timings().qp_solve_us;
+             *o++ = c.terrain_inclination().x();
+             *o++ = c.terrain_inclination().y();
            }, "row"_a, "Writes this tick's diagnostics into a float64 row (see log_fields); no allocation.");
 }

@@ -55,6 +55,8 @@ static void check_parameters(const LocomotionParameters& p, int n) {
   detail::check_positive(p.stand_down_time, "LocomotionParameters.stand_down_time");
   detail::check_positive(p.nominal_height, "LocomotionParameters.nominal_height");
   detail::check_positive(p.height_rate, "LocomotionParameters.height_rate");
+  detail::check_positive(p.height_estimate_rate, "LocomotionParameters.height_estimate_rate");
+  detail::check_positive(p.max_height_correction, "LocomotionParameters.max_height_correction");
   detail::check_positive(p.linear_acceleration_limit, "LocomotionParameters.linear_acceleration_limit");
   detail::check_positive(p.yaw_acceleration_limit, "LocomotionParameters.yaw_acceleration_limit");
   detail::check_positive(p.orientation_rate, "LocomotionParameters.orientation_rate");
@@ -152,6 +154,7 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
   foot_ref_ = Matrix3X::Zero(3, nf_);
   foot_vel_ref_ = Matrix3X::Zero(3, nf_);
   ref_feet_base_ = Matrix3X::Zero(3, nf_);
+  last_stance_feet_ = Matrix3X::Zero(3, nf_);
   ref_leg_jac_ = Matrix::Zero(3 * nf_, 3);
   q_ = dq_ = tau_meas_ = Vector::Zero(n_);
   q_ref_ = params_.nominal_posture;
@@ -336,7 +339,48 @@ void LocomotionController::estimate() {
     stance_flags_[i] = legs_[i].phase == LegPhase::Stance;
   }
   const double h = estimate_base_height(*model_, stance_flags_);  // Eq. 16, 17
-  if (std::isfinite(h)) height_est_ = h;
+  if (std::isfinite(h)) {
+    height_est_ = h;
+    // The control uses it rate-limited: on uneven ground the mean over the stance feet jumps at
+    // every support exchange, and Eq. 31 would turn each jump into a push (HyQ bounced on blocks).
+    if (!height_filter_init_) {
+      height_filtered_ = h;
+      height_filter_init_ = true;
+    }
+    // Rate-limited, not low-passed: a lag inside Eq. 31's loop (an integrator at P = 10 1/s)
+    // made ANYmal's height oscillate; a rate limit spreads the jumps and leaves slow changes alone.
+    height_filtered_ = rate_limit(height_filtered_, h, params_.height_estimate_rate * params_.dt);
+  }
+  if (mode_ == LocomotionMode::Standing || mode_ == LocomotionMode::Walking) estimate_terrain();
+}
+
+void LocomotionController::estimate_terrain() {
+  int n_stance = 0;
+  for (int i = 0; i < nf_; ++i) {
+    if (legs_[i].phase == LegPhase::Stance) {
+      last_stance_feet_.col(i) = model_->foot_position_world(i);
+      ++n_stance;
+    }
+  }
+  if (!params_.terrain_estimation || n_stance < 3) return;
+  // Least-squares plane z = a x + b y + c through the feet, in H.
+  const Eigen::Matrix3d& R_wh = model_->rotation_horizontal_to_world();
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  for (int i = 0; i < nf_; ++i) {
+    const Eigen::Vector3d p = R_wh.transpose() * last_stance_feet_.col(i);
+    const Eigen::Vector3d row(p.x(), p.y(), 1.0);
+    A += row * row.transpose();
+    rhs += row * p.z();
+  }
+  Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
+  if (ldlt.info() != Eigen::Success) return;
+  const Eigen::Vector3d abc = ldlt.solve(rhs);
+  if (!abc.allFinite()) return;
+  // Rising ahead (a > 0) is nose up, a negative pitch; rising to the left (b > 0) a positive roll.
+  const double lim = params_.terrain_max_inclination;
+  const Eigen::Vector2d raw(clamp(std::atan(abc.y()), -lim, lim), clamp(-std::atan(abc.x()), -lim, lim));
+  terrain_rp_ += (params_.dt / (params_.dt + params_.terrain_filter_time)) * (raw - terrain_rp_);
 }
 
 void LocomotionController::advance_legs() {
@@ -403,7 +447,11 @@ void LocomotionController::plan_swings() {
       l.heading_rate += (params_.dt / (params_.dt + 0.02)) * (raw - l.heading_rate);
     }
     l.heading = heading_w;
-    const Eigen::Matrix3d R_ws = swing_frame_rotation(heading_w, params_.terrain_rpy.x(), params_.terrain_rpy.y());
+    const double t_roll = params_.terrain_rpy.x() + terrain_rp_.x();
+    const double t_pitch = params_.terrain_rpy.y() + terrain_rp_.y();
+    // The terrain's roll and pitch are in H; S also carries the step heading: rotate them.
+    const double c = std::cos(p.heading), sn = std::sin(p.heading);
+    const Eigen::Matrix3d R_ws = swing_frame_rotation(heading_w, c * t_roll + sn * t_pitch, -sn * t_roll + c * t_pitch);
     Eigen::Vector3d xs, vs;
     swing_trajectory(l.s, p.length, hs, f_sw, params_.reach_depth, xs, vs);  // Eq. 26, 29
     const Eigen::Vector3d rxs = R_ws * xs;
@@ -421,7 +469,7 @@ void LocomotionController::clik() {
   // Desired base angular velocity in the base frame (the references' rotation).
   const Eigen::Vector3d omega_b = R_wb.transpose() * Eigen::Vector3d(0.0, 0.0, twist.z());
   // Eq. 31, 32: the stance feet move against the desired height change.
-  const double dh = height_ref_ - height_est_;
+  const double dh = clamp(height_ref_ - height_filtered_, -params_.max_height_correction, params_.max_height_correction);
   const Eigen::Vector3d stance_vel =
       -(R_wh * Eigen::Vector3d(twist.x(), twist.y(), 0.0)) + Eigen::Vector3d(0.0, 0.0, -P * dh);
   model_->reference_kinematics(q_ref_, ref_feet_base_, ref_leg_jac_);
@@ -522,7 +570,8 @@ void LocomotionController::set_references() {
   if (e < -w) yaw_ref_ = wrap_angle(yaw - w);
   const double step = params_.orientation_rate * params_.dt;
   for (int k = 0; k < 3; ++k) rpy_offset_(k) = rate_limit(rpy_offset_(k), command_.rpy(k), step);
-  rpy_ref_ << rpy_offset_.x(), rpy_offset_.y(), wrap_angle(yaw_ref_ + rpy_offset_.z());
+  rpy_ref_ << rpy_offset_.x() + terrain_rp_.x(), rpy_offset_.y() + terrain_rp_.y(),
+      wrap_angle(yaw_ref_ + rpy_offset_.z());
   tasks_.orientation->set_reference(rpy_to_quat_xyzw(rpy_ref_.x(), rpy_ref_.y(), rpy_ref_.z()),
                                     OrientationFrame::World, Eigen::Vector3d(0.0, 0.0, yaw_rate),
                                     Eigen::Vector3d::Zero());
@@ -584,6 +633,7 @@ const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4
         mode_ = up ? LocomotionMode::Standing : LocomotionMode::Down;
         mode_time_ = 0.0;
         height_ref_ = height_est_;
+        height_filtered_ = height_est_;
       }
       break;
     }

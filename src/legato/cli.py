@@ -2,6 +2,8 @@
 
     legato demo                      HyQ stands up and trots 10 s in MuJoCo; writes log + summary
     legato run --robot hyq --gait trot --vx 0.3 --duration 20 [--viewer] [--commands FILE]
+    legato scenario NAME [--video]   one scenario: log, metrics, plots (and video) in runs/scenarios/
+    legato scenarios [--workers N]   every scenario and the terrain matrix, in parallel; results table
     legato wbc-demo                  one whole-body solve per stack on HyQ standing
     legato bench wbc|loop            benchmarks (medians and percentiles)
 """
@@ -167,6 +169,52 @@ def _demo(args) -> int:
     return _run(ns)
 
 
+def _scenario(args) -> int:
+    from legato.metrics import table3_markdown
+    from legato.scenario import available_scenarios, load_scenario, matrix_scenarios, run_scenario
+
+    if args.list or not args.name:
+        print("scenarios: " + ", ".join(available_scenarios()))
+        print("matrix:    " + ", ".join(s.name for s in matrix_scenarios()))
+        return 0
+    sc = load_scenario(args.name)
+    if args.duration:
+        sc = sc.shortened(args.duration)
+    if args.stack:
+        sc.stack = args.stack.upper()
+    print(f"scenario {sc.name}: {sc.description}", flush=True)
+    m = run_scenario(sc, args.out, video=args.video)
+    print(f"  distance {m['distance_m']:.2f} m, falls {m['falls']}, velocity error vx {m['velocity_error']['vx']:.3f} m/s, "
+          f"controller {m['controller_us']['median']:.1f} us median, real-time factor {m['real_time_factor']:.1f}")
+    if sc.table3:
+        print(table3_markdown(m))
+    print(f"  run directory: {m['run_dir']}")
+    return 1 if m["falls"] else 0
+
+
+def _scenarios(args) -> int:
+    from legato.scenario import available_scenarios, load_scenario, matrix_scenarios, results_markdown, run_many
+
+    scenarios = []
+    if args.only in ("all", "named"):
+        scenarios += [load_scenario(n) for n in available_scenarios()]
+    if args.only in ("all", "matrix"):
+        scenarios += matrix_scenarios()
+    if args.duration:
+        scenarios = [s.shortened(args.duration) for s in scenarios]
+    t0 = time.perf_counter()
+    results = run_many(scenarios, args.out, workers=args.workers, video=args.video)
+    wall = time.perf_counter() - t0
+    table = results_markdown(results)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "results.md").write_text(table + "\n")
+    (out / "results.json").write_text(json.dumps({"wall_s": wall, "workers": args.workers, "results": results}, indent=2))
+    print(table)
+    print(f"{len(results)} scenarios in {wall:.1f} s; results in {out / 'results.md'} and {out / 'results.json'}")
+    return 1 if any("error" in r for r in results) else 0
+
+
 def _bench(args) -> int:
     if args.what == "wbc":
         from legato.bench import bench_wbc, print_bench
@@ -209,6 +257,21 @@ def main(argv=None) -> int:
     r.add_argument("--viewer", action="store_true", help="MuJoCo's interactive viewer (needs a display)")
     r.add_argument("--quiet", action="store_true")
     r.set_defaults(func=_run)
+    sc = sub.add_parser("scenario", help="run one scenario (the paper's experiments as data)")
+    sc.add_argument("name", nargs="?", help="a scenario name, matrix/ROBOT-TERRAIN-STACK, or a .toml path")
+    sc.add_argument("--list", action="store_true")
+    sc.add_argument("--out", default="runs/scenarios")
+    sc.add_argument("--video", action="store_true", help="MP4 from MuJoCo's offscreen renderer")
+    sc.add_argument("--duration", type=float, help="shorten to this walking time [s]")
+    sc.add_argument("--stack", choices=["S1", "S3", "s1", "s3"])
+    sc.set_defaults(func=_scenario)
+    ss = sub.add_parser("scenarios", help="every scenario and the terrain matrix in parallel; results table")
+    ss.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
+    ss.add_argument("--out", default="runs/scenarios")
+    ss.add_argument("--only", choices=["all", "named", "matrix"], default="all")
+    ss.add_argument("--duration", type=float, help="shorten every scenario to this walking time [s]")
+    ss.add_argument("--video", action="store_true")
+    ss.set_defaults(func=_scenarios)
     w = sub.add_parser("wbc-demo", help="HyQ standing: one WBC solve per stack")
     w.add_argument("--robot", default="hyq")
     w.set_defaults(func=_wbc_demo)

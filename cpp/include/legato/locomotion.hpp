@@ -52,6 +52,10 @@ struct LocomotionParameters {
   double orientation_kp = 1000.0, orientation_kd = 100.0;  ///< trunk task gains (Sec. 5)
   double joint_acceleration_limit = 500.0;  ///< q̈ bound [rad/s^2] (Table 2)
   double height_rate = 0.1;          ///< height command rate limit [m/s]
+  /// Rate limit of the height estimate used by Eq. 32 [m/s]: the mean over the stance feet
+  /// jumps at each support exchange on uneven ground.
+  double height_estimate_rate = 0.2;
+  double max_height_correction = 0.1;  ///< |Eq. 32's error| is clamped to this [m]
   double linear_acceleration_limit = 0.5;  ///< on the commanded vx, vy [m/s^2]
   double yaw_acceleration_limit = 1.0;     ///< on the commanded yaw rate [rad/s^2]
   double orientation_rate = 0.5;     ///< roll, pitch, yaw offset command rate limit [rad/s]
@@ -80,6 +84,12 @@ struct LocomotionParameters {
   Vector nominal_posture;            ///< [rad], n; empty: the model's zero posture
   Vector rest_posture;               ///< stand-down target [rad], n; empty: the start posture
   Eigen::Vector3d terrain_rpy = Eigen::Vector3d::Zero();  ///< roll, pitch (of S); yaw unused
+  /// Terrain inclination estimate (Sec. 4.6): a plane through the feet's last stance positions,
+  /// fitted whenever three or more feet are in stance, low-passed; it feeds the orientation
+  /// reference (base parallel to the ground) and the swing frame's roll and pitch. Blind: feet only.
+  bool terrain_estimation = false;
+  double terrain_filter_time = 0.3;       ///< [s]
+  double terrain_max_inclination = 0.35;  ///< [rad], the estimate is clamped to this
 };
 
 /// Commands, changeable at any tick.
@@ -151,6 +161,8 @@ class LocomotionController {
   const Vector& joint_reference() const { return q_ref_; }       ///< postural q_d [rad]
   const Vector& joint_velocity_reference() const { return dq_ref_; }
   const Eigen::Vector3d& orientation_reference_rpy() const { return rpy_ref_; }
+  /// Estimated terrain roll and pitch in H [rad] (zero unless terrain_estimation).
+  const Eigen::Vector2d& terrain_inclination() const { return terrain_rp_; }
   const FootholdPlan& foothold(int leg) const { return plans_[leg]; }
   const Vector& torques() const { return tau_; }
   int late_touchdowns() const { return late_touchdowns_; }  ///< swings ended by the timeout
@@ -180,6 +192,7 @@ class LocomotionController {
   };
 
   void estimate();
+  void estimate_terrain();
   void advance_legs();
   void plan_swings();
   void clik();
@@ -213,10 +226,13 @@ class LocomotionController {
   Eigen::Vector3d rpy_ref_ = Eigen::Vector3d::Zero(), rpy_offset_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d gyro_prev_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d twist_ = Eigen::Vector3d::Zero();  ///< rate-limited command twist
+  Eigen::Vector2d terrain_rp_ = Eigen::Vector2d::Zero();
+  Matrix3X last_stance_feet_;  ///< base-centred W, the feet's last positions in stance
   Vector dq_prev_, acc_filtered_, rest_;
   bool have_previous_ = false;
   bool capture_start_ = true;
-  double yaw_ref_ = 0.0, height_est_ = 0.0, height_ref_ = 0.0;
+  double yaw_ref_ = 0.0, height_est_ = 0.0, height_ref_ = 0.0, height_filtered_ = 0.0;
+  bool height_filter_init_ = false;
   bool yaw_initialized_ = false;
   int late_touchdowns_ = 0, touchdowns_ = 0, saturated_ = 0;
   LocomotionTimings timings_;

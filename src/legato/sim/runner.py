@@ -28,7 +28,7 @@ from legato.locomotion import make_locomotion
 from legato.robots import load_robot
 from legato.sim.model import RobotSimModel, SimModelOptions, build_model
 
-__all__ = ["SensorNoise", "CommandPoint", "CommandSchedule", "Simulation", "RunLog", "load_commands"]
+__all__ = ["SensorNoise", "CommandPoint", "CommandSchedule", "Disturbance", "Simulation", "RunLog", "load_commands"]
 
 _COMMAND_KEYS = ("vx", "vy", "yaw_rate", "roll", "pitch", "yaw", "height", "step_height")
 
@@ -72,6 +72,17 @@ class CommandPoint:
     duty_factor: float | None = None
     walk: bool | None = None
     stand_down: bool = False
+
+
+@dataclasses.dataclass
+class Disturbance:
+    """An external wrench on the trunk (at its centre of mass, in W) from `t` [s after the walk
+    start] for `duration` seconds."""
+
+    t: float
+    duration: float
+    force: tuple = (0.0, 0.0, 0.0)   #: [N]
+    torque: tuple = (0.0, 0.0, 0.0)  #: [N m]
 
 
 class CommandSchedule:
@@ -208,7 +219,10 @@ class Simulation:
 
     def __init__(self, robot: str = "hyq", stack: str = "S1", backend: str = "activeset", seed: int = 0,
                  noise: SensorNoise | None = None, start: str = "lying", spec_hook=None,
-                 model_options: SimModelOptions | None = None, **controller_overrides):
+                 model_options: SimModelOptions | None = None, terrain=None, **controller_overrides):
+        from legato.sim.terrain import Terrain
+
+        self.terrain = terrain if isinstance(terrain, Terrain) else Terrain.from_dict(terrain)
         self.robot_model, self.profile = load_robot(robot)
         self.robot = self.profile.name
         self.stack = str(stack).upper()
@@ -231,6 +245,8 @@ class Simulation:
         self.n = self.robot_model.n_joints
         self.nf = self.robot_model.n_feet
         self._trunk_geoms = self._non_foot_geoms()
+        self._root_geoms = np.array([g for g in self._trunk_geoms
+                                     if self.model.geom_bodyid[g] == self.sim.root_body], dtype=int)
         self.foot_radius = float(max(self.model.geom_size[g][0] for g in self.sim.foot_geoms))
         self._foot_zone = 2.0 * self.foot_radius + 0.01
         self.reset()
@@ -242,6 +258,7 @@ class Simulation:
                 s = spec.add_sensor(name=f"{f}_contact", type=mujoco.mjtSensor.mjSENS_CONTACT,
                                     objtype=mujoco.mjtObj.mjOBJ_GEOM, objname=f"{f}_geom")
                 s.intprm = [2, 3, 1]  # data = force, reduce = netforce (global frame), one result
+            self.terrain.add_to(spec)
             if user_hook is not None:
                 user_hook(spec)
         return hook
@@ -320,6 +337,13 @@ class Simulation:
         sd = self.data.sensordata
         return -np.array([sd[a:a + 3] for a in self._contact_adr])
 
+    def trunk_contacts(self) -> int:
+        """How many contacts the trunk (the root body's geoms) has with the world."""
+        d = self.data
+        if d.ncon == 0:
+            return 0
+        return int(np.isin(d.contact.geom[: d.ncon], self._root_geoms).any(axis=1).sum())
+
     def non_foot_contacts(self) -> int:
         """How many of the robot's contacts with the world involve something other than a foot."""
         d = self.data
@@ -339,7 +363,7 @@ class Simulation:
     # ------------------------------------------------------------------ running
     def run(self, duration: float, schedule: CommandSchedule | None = None, walk_start: float = 3.0,
             stand_up_at: float = 0.2, log: bool = True, progress=None, realtime: bool = False,
-            viewer=None) -> RunLog:
+            viewer=None, disturbances=None) -> RunLog:
         """Simulates stand-up, then `duration` seconds from `walk_start` on under `schedule`
         (times relative to the walk start). Returns the log and the summary."""
         if not (duration > 0):
@@ -359,6 +383,7 @@ class Simulation:
         grf_log = np.zeros((n_ticks, nf, 3)) if log else None
         cmd_log = np.zeros((n_ticks, 8)) if log else None
         bad_contacts = np.zeros(n_ticks, dtype=np.int32)
+        trunk_contacts = np.zeros(n_ticks, dtype=np.int32)
         row = np.zeros(len(fields))
         quat, gyro, q, dq, tau = self._views
         ctrl_arr = d.ctrl
@@ -373,9 +398,24 @@ class Simulation:
         wall0 = time.perf_counter()
         ctrl_times = np.zeros(n_ticks)
         report_every = max(1, int(round(1.0 / self.dt)))
+        # External wrenches on the trunk: (start tick, end tick, force W [N], torque W [N m]).
+        pushes = sorted((int(round((walk_start + dist.t) / self.dt)), int(round((walk_start + dist.t + dist.duration) / self.dt)),
+                         np.asarray(dist.force, float), np.asarray(dist.torque, float)) for dist in (disturbances or []))
+        push_events = sorted([(a_, 0, i) for i, (a_, _, _, _) in enumerate(pushes)] + [(b_, 1, i) for i, (_, b_, _, _) in enumerate(pushes)])
+        next_push = push_events[0][0] if push_events else -1
+        push_i = 0
+        root = self.sim.root_body
         for k in range(n_ticks):
             if k == stand_tick:
                 ctrl.stand_up()
+            if k == next_push:
+                while push_i < len(push_events) and push_events[push_i][0] == k:
+                    _, kind, i = push_events[push_i]
+                    sign = 1.0 if kind == 0 else -1.0
+                    d.xfrc_applied[root, :3] += sign * pushes[i][2]
+                    d.xfrc_applied[root, 3:] += sign * pushes[i][3]
+                    push_i += 1
+                next_push = push_events[push_i][0] if push_i < len(push_events) else -1
             if k >= walk_tick and schedule.next_time() <= (k - walk_tick) * self.dt + 1e-12:
                 schedule.apply_due(ctrl, (k - walk_tick) * self.dt)
             self.read_sensors()
@@ -392,8 +432,9 @@ class Simulation:
                 st = schedule.state
                 cmd_log[k] = [st[c] for c in cmd_keys]
             ctrl_times[k] = ctrl.timings.total_us
-            if k % 10 == 0:
+            if k % 10 == 0 and d.ncon:
                 bad_contacts[k] = self.non_foot_contacts()
+                trunk_contacts[k] = self.trunk_contacts()
             step(m, d)
             if viewer is not None:
                 viewer(self, k)
@@ -414,7 +455,7 @@ class Simulation:
                 "feet": feet_log.reshape(n_ticks, -1),
                 "contact_forces": grf_log.reshape(n_ticks, -1),
                 "command": cmd_log,
-                "non_foot_contacts": bad_contacts.reshape(-1, 1).astype(float),
+                "non_foot_contacts": np.column_stack([bad_contacts, trunk_contacts]).astype(float),
             }
             feet = self.profile.feet
             columns = {
@@ -426,7 +467,7 @@ class Simulation:
                 "feet": [f"{f}_{c}" for f in feet for c in "xyz"],
                 "contact_forces": [f"{f}_f{c}" for f in feet for c in "xyz"],
                 "command": list(cmd_keys),
-                "non_foot_contacts": ["count"],
+                "non_foot_contacts": ["count", "trunk"],
             }
         meta = {
             "robot": self.robot, "stack": self.stack, "dt": self.dt, "walk_start": walk_start,
@@ -435,6 +476,7 @@ class Simulation:
             "mujoco": mujoco.__version__, "legato": _legato_version(),
             "replaced_meshes": self.sim.replaced_meshes, "dropped_inertials": self.sim.dropped_inertials,
             "repaired_inertials": self.sim.repaired_inertials,
+            "terrain": self.terrain.to_dict(),
         }
         summary = summarize(t, arrays, columns, walk_start, self.dt, ctrl_times, bad_contacts, wall, ctrl) if log else {
             "wall_s": wall, "real_time_factor": total / wall,
@@ -477,7 +519,11 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, bad_contacts, wall
     i0 = np.argmax(walk)
     disp = qpos[-1, :2] - qpos[i0, :2]
     ref_r, ref_p = c[:, col("roll_reference")], c[:, col("pitch_reference")]
-    falls = bool((np.abs(rpy[:, 0]) > 1.0).any() or (np.abs(rpy[:, 1]) > 1.0).any())
+    # A fall: roll or pitch beyond 1 rad, or the trunk touching the ground (issue 4's definition).
+    trunk = arrays["non_foot_contacts"][:, 1]
+    tipped = (np.abs(rpy[:, 0]) > 1.0) | (np.abs(rpy[:, 1]) > 1.0)
+    fall_ticks = np.nonzero((tipped | (trunk > 0)) & walk)[0]
+    falls = fall_ticks.size > 0
     trunk_contact_ticks = int((bad_contacts[walk] > 0).sum())
     stand_ok = (c[:, col("mode")] == 2) | (c[:, col("mode")] == 3)  # Standing or Walking
     # Ground truth of Eq. 17's quantity: the base above the feet that are in contact (MuJoCo).
@@ -504,8 +550,10 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, bad_contacts, wall
         "max_abs_roll_rad": float(np.abs(rpy[walk, 0]).max()),
         "max_abs_pitch_rad": float(np.abs(rpy[walk, 1]).max()),
         "height_error_m": stats(height_err[steady]),
-        "fell": falls or trunk_contact_ticks > 0,
+        "fell": bool(falls),
+        "fall_time_s": float(t[fall_ticks[0]] - walk_start) if falls else None,
         "non_foot_contact_ticks": trunk_contact_ticks,
+        "trunk_contact_ticks": int((trunk[walk] > 0).sum()),
         "stood_up": bool(stand_ok[walk].all()),
         "late_touchdowns": int(ctrl.late_touchdowns),
         "touchdowns": int(ctrl.touchdowns),

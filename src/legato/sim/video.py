@@ -1,0 +1,48 @@
+"""MP4 video of a run from MuJoCo's offscreen renderer (EGL or OSMesa, headless).
+
+The GL back-end is chosen by MUJOCO_GL before MuJoCo is imported; `legato.sim` sets it to "egl"
+when no display is present. Frames are encoded by the ffmpeg binary of `imageio-ffmpeg`.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+import mujoco
+
+__all__ = ["VideoRecorder"]
+
+
+class VideoRecorder:
+    """A `viewer` callback for Simulation.run that renders a tracking camera at `fps`."""
+
+    def __init__(self, sim, path, fps: int = 30, width: int = 640, height: int = 360):
+        import imageio_ffmpeg
+
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.every = max(1, int(round(1.0 / (fps * sim.dt))))
+        self.renderer = mujoco.Renderer(sim.model, height, width)
+        self.camera = mujoco.MjvCamera()
+        self.camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+        self.camera.trackbodyid = sim.sim.root_body
+        self.camera.distance = 2.8
+        self.camera.elevation = -18.0
+        self.camera.azimuth = 125.0
+        self.writer = imageio_ffmpeg.write_frames(str(self.path), (width, height), fps=fps, quality=6,
+                                                  macro_block_size=8)
+        self.writer.send(None)
+        self.frames = 0
+
+    def __call__(self, sim, k: int) -> None:
+        if k % self.every:
+            return
+        self.renderer.update_scene(sim.data, self.camera)
+        self.writer.send(np.ascontiguousarray(self.renderer.render()))
+        self.frames += 1
+
+    def close(self) -> Path:
+        self.writer.close()
+        self.renderer.close()
+        return self.path
