@@ -7,6 +7,12 @@ cd "$(dirname "$0")/.."
 . scripts/_venv.sh
 python -m pip install -q ".[test]"
 
+# Headless video (the video test; `legato scenario --video`) renders with EGL and Mesa's
+# software driver, from Debian's packages. Installed only if missing and apt-get can.
+if ! ldconfig -p | grep -q "libEGL_mesa.so.0" && command -v apt-get >/dev/null && [ "$(id -u)" = 0 ]; then
+  (apt-get update -qq && apt-get install -y -qq libegl1 libgl1-mesa-dri >/dev/null) || echo "note: EGL not installed; the video test will be skipped"
+fi
+
 # The C++ core from plain CMake, as a C++ program on a robot uses it (no Python involved at run time).
 PREFIX=$(python -m cmeel cmake)
 HYQ_URDF="$PREFIX/share/example-robot-data/robots/hyq_description/robots/hyq_no_sensors.urdf"

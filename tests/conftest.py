@@ -1,4 +1,10 @@
-import numpy as np
+import os
+
+# Headless video: MuJoCo picks its GL back-end when first imported (legato.sim does the same).
+if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+    os.environ.setdefault("MUJOCO_GL", "egl")
+
+import numpy as np  # noqa: E402
 import pytest
 
 import legato

@@ -629,6 +629,10 @@ const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4
         l.pending = false;
         l.since_touchdown = 1e9;
       }
+      // The feet's references follow the blended posture (for logs and plots).
+      model_->reference_kinematics(q_ref_, ref_feet_base_, ref_leg_jac_);
+      foot_ref_.noalias() = model_->rotation_base_to_world() * ref_feet_base_;
+      foot_vel_ref_.setZero();
       if (mode_time_ >= T) {
         mode_ = up ? LocomotionMode::Standing : LocomotionMode::Down;
         mode_time_ = 0.0;

@@ -20,4 +20,4 @@ from legato.errors import *  # noqa: F401,F403
 from legato.locomotion import command, make_locomotion  # noqa: F401
 from legato.robots import available_robots, load_profile, load_robot  # noqa: F401
 
-__version__ = "0.2.0"
+__version__ = "0.3.0"

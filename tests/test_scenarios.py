@@ -1,0 +1,258 @@
+"""Scenarios, terrains, metrics, plots and video (issue 4)."""
+import functools
+import json
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+import legato
+from legato import errors
+from legato.metrics import PAPER_TABLE3, compute_metrics, path_length, table3_markdown, tracking_stats
+from legato.scenario import (Scenario, available_scenarios, load_scenario, matrix_scenarios, results_markdown,
+                             run_scenario)
+from legato.sim.runner import CommandPoint, CommandSchedule, Disturbance, Simulation
+from legato.sim.terrain import TERRAINS, Terrain
+
+FLAT = ["hyq-flat-orientation-height", "hyq-crawl-trot-switch", "anymal-orientation-height", "hyq-trunk-disturbance"]
+
+
+@functools.lru_cache(maxsize=None)
+def scenario_metrics(name, stack=None, duration=None):
+    sc = load_scenario(name)
+    if stack:
+        sc.stack = stack
+    if duration:
+        sc = sc.shortened(duration)
+    return run_scenario(sc, None)
+
+
+# ------------------------------------------------------------------ metrics on known signals
+def test_tracking_stats_known_answers():
+    s = tracking_stats([1.0, 2.0, 3.0], [1.0, 1.0, 1.0])
+    assert s["mean"] == pytest.approx(1.0) and s["std"] == pytest.approx(np.std([0.0, 1.0, 2.0]))
+    s = tracking_stats([math.pi - 0.1], [-math.pi + 0.1], angle=True)  # wraps across +-pi
+    assert s["mean"] == pytest.approx(0.2)
+    s = tracking_stats([0.5, -0.5], [0.0, 0.0])
+    assert s["mean"] == pytest.approx(0.5) and s["std"] == pytest.approx(0.5)
+    assert math.isnan(tracking_stats([np.nan], [0.0])["mean"])
+
+
+def test_path_length_known_answer():
+    side = np.linspace(0, 1, 101)
+    square = np.concatenate([np.c_[side, 0 * side], np.c_[1 + 0 * side, side], np.c_[1 - side, 1 + 0 * side]])
+    assert path_length(square, stride=1) == pytest.approx(3.0, abs=1e-9)
+
+
+def _quat_wxyz(roll, pitch, yaw):
+    """ZYX (yaw, pitch, roll) angles to a (w, x, y, z) quaternion."""
+    cr, sr, cp, sp, cy, sy = (np.cos(roll / 2), np.sin(roll / 2), np.cos(pitch / 2), np.sin(pitch / 2),
+                              np.cos(yaw / 2), np.sin(yaw / 2))
+    return np.array([cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy,
+                     cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy])
+
+
+def test_compute_metrics_on_synthetic_signals():
+    """A log whose ground truth is the reference plus known offsets gives those offsets back."""
+    log = Simulation("hyq").run(2.0, CommandSchedule([]), walk_start=1.0)
+    n = len(log.t)
+    a, col = log.arrays, log.columns["controller"].index
+    c = a["controller"]
+    t = log.t
+    roll_ref, pitch_ref, yaw_ref = 0.1 * np.sin(t), 0.05 * np.cos(t), 0.2 * t
+    c[:, col("roll_reference")], c[:, col("pitch_reference")], c[:, col("yaw_reference")] = roll_ref, pitch_ref, yaw_ref
+    q = a["qpos"]
+    q[:, 3:7] = np.array([_quat_wxyz(r + 0.01, p - 0.02, y + 0.03) for r, p, y in zip(roll_ref, pitch_ref, yaw_ref)])
+    # Height: base at 0.62, feet at 0.02, reference 0.55 -> error +0.05.
+    q[:, :3] = np.c_[0.3 * t, 0 * t, 0.62 + 0 * t]
+    feet = a["feet"].reshape(n, 4, 3)
+    feet[:, :, 2] = 0.02
+    a["contact_forces"].reshape(n, 4, 3)[:, :, 2] = 200.0
+    c[:, col("height_reference")] = 0.55
+    # LF foot 1 cm ahead of its reference in X, exactly on it in Y and Z.
+    for k, axis in enumerate("xyz"):
+        c[:, col(f"foot_reference_0_{axis}")] = feet[:, 0, k] - q[:, k] - (0.01 if axis == "x" else 0.0)
+    # Velocity 0.3 m/s along the heading against a 0.25 command.
+    a["qvel"][:] = 0.0
+    yaw = yaw_ref + 0.03
+    a["qvel"][:, 0], a["qvel"][:, 1] = 0.3 * np.cos(yaw), 0.3 * np.sin(yaw)
+    a["command"][:, 0] = 0.25
+    log.summary["fell"] = False
+    log.summary["fall_time_s"] = None
+    m = compute_metrics(log)
+    assert m["roll"]["mean"] == pytest.approx(0.01, abs=1e-9) and m["roll"]["std"] == pytest.approx(0.0, abs=1e-9)
+    assert m["pitch"]["mean"] == pytest.approx(0.02, abs=1e-9)
+    assert m["yaw"]["mean"] == pytest.approx(0.03, abs=1e-9)
+    assert m["height"]["mean"] == pytest.approx(0.05, abs=1e-9)
+    assert m["LF-X"]["mean"] == pytest.approx(0.01, abs=1e-6) and m["LF-Y"]["mean"] == pytest.approx(0.0, abs=1e-9)
+    assert m["velocity_error"]["vx"] == pytest.approx(0.05, abs=1e-9)
+    assert m["distance_m"] == pytest.approx(0.3 * (t[-1] - 1.0), abs=0.05)
+    md = table3_markdown(m)
+    assert "| roll | 0.0100 rad | 0.0000 rad | 0.0050 rad | 0.0145 rad |" in md
+    assert md.count("\n") == 11 and set(PAPER_TABLE3) <= set(m)
+
+
+# ------------------------------------------------------------------ terrains
+@pytest.mark.parametrize("kind", TERRAINS)
+def test_terrains_build_and_are_reproducible(kind):
+    def geoms(seed):
+        spec = mujoco.MjSpec()
+        Terrain(kind, seed=seed).add_to(spec)
+        m = spec.compile()
+        return m, np.r_[m.geom_pos.ravel(), m.geom_size.ravel(), m.hfield_data.ravel() if m.nhfield else []]
+    m0, a = geoms(0)
+    _, b = geoms(0)
+    _, c = geoms(1)
+    np.testing.assert_array_equal(a, b)
+    if kind in ("rough", "blocks"):
+        assert not np.array_equal(a, c)  # the seed matters
+    if kind != "flat":
+        assert m0.ngeom > 0
+
+
+def _ray_height(model, x, y):
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    gid = np.zeros(1, np.int32)
+    return 2.0 - mujoco.mj_ray(model, data, np.array([x, y, 2.0]), np.array([0.0, 0.0, -1.0]), None, 1, -1, gid)
+
+
+def test_terrain_geometry():
+    spec = mujoco.MjSpec()
+    Terrain("slope", {"angle": 15.0}).add_to(spec)
+    m = spec.compile()
+    rise = _ray_height(m, 3.0, 0.0) - _ray_height(m, 2.0, 0.0)
+    assert math.degrees(math.atan(rise)) == pytest.approx(15.0, abs=0.2)
+    spec = mujoco.MjSpec()
+    Terrain("steps", {"height": 0.07, "run": 0.4, "count": 3, "start": 1.0}).add_to(spec)
+    m = spec.compile()
+    assert [round(_ray_height(m, 1.0 + 0.4 * i + 0.2, 0.0), 4) for i in range(3)] == [0.07, 0.14, 0.21]
+    spec = mujoco.MjSpec()  # no floor: the rays see the heightfield's hollows too
+    Terrain("rough", {"amplitude": 0.05}, seed=3).add_to(spec)
+    m = spec.compile()
+    heights = np.array([_ray_height(m, x, y) for x in np.linspace(2.0, 6.0, 17) for y in np.linspace(-2.0, 2.0, 17)])
+    assert np.abs(heights + 0.002).max() <= 0.05 + 1e-3  # within +-5 cm (2 mm below the floor)
+    assert heights.min() < -0.02 and heights.max() > 0.02 and np.std(heights) > 0.01
+    assert abs(_ray_height(m, 0.0, 0.0) + 0.002) < 1e-3  # the start pad is flat
+    spec = mujoco.MjSpec()
+    Terrain("blocks", {"height": 0.1}).add_to(spec)
+    m = spec.compile()
+    tops = m.geom_pos[:, 2] + m.geom_size[:, 2]
+    assert tops.max() <= 0.1 + 1e-9 and m.ngeom > 20
+
+
+def test_terrain_errors():
+    with pytest.raises(errors.UnknownNameError, match="unknown terrain 'lava'"):
+        Terrain("lava")
+    with pytest.raises(errors.UnknownNameError, match="unknown parameters \\['angel'\\]"):
+        Terrain("slope", {"angel": 10})
+    with pytest.raises(errors.InvalidParameterError, match="angle must be in \\[-30.0, 30.0\\], got 45"):
+        Terrain("slope", {"angle": 45})
+
+
+# ------------------------------------------------------------------ scenarios
+def test_scenario_files_and_matrix():
+    names = available_scenarios()
+    for required in FLAT + ["hyq-rough-omni"]:
+        assert required in names
+    matrix = matrix_scenarios()
+    assert len(matrix) == 2 * len(TERRAINS) * 2
+    assert {(s.robot, s.terrain["kind"], s.stack) for s in matrix} == {
+        (r, t, st) for r in ("hyq", "anymal_c") for t in TERRAINS for st in ("S1", "S3")}
+    assert load_scenario("matrix/anymal_c-slope-S3").controller["terrain_estimation"] is True
+    sc = load_scenario("hyq-trunk-disturbance")
+    again = Scenario.from_dict(__import__("tomllib").loads(sc.to_toml()))
+    assert again == sc  # the file written into each run directory reproduces the scenario
+    with pytest.raises(errors.UnknownNameError, match="unknown keys \\['durtion'\\]"):
+        Scenario.from_dict({"name": "x", "durtion": 3})
+    with pytest.raises(errors.UnknownNameError, match="unknown scenario 'nope'"):
+        load_scenario("nope")
+
+
+@pytest.mark.parametrize("name", FLAT)
+def test_flat_scenarios_stay_upright(name):
+    m = scenario_metrics(name)
+    assert m["falls"] == 0
+    for key in ("roll", "pitch", "yaw", "height", "LF-X", "LF-Z", "RH-X", "RH-Z"):
+        assert np.isfinite(m[key]["mean"]) and np.isfinite(m[key]["std"])
+    # Orientation references are tracked to within a few hundredths of a radian on average.
+    assert m["roll"]["mean"] < 0.03 and m["pitch"]["mean"] < 0.03 and m["height"]["mean"] < 0.03
+
+
+@pytest.mark.parametrize("stack", ["S1", "S3"])
+def test_rough_terrain_scenario_crosses_three_metres(stack):
+    m = scenario_metrics("hyq-rough-omni", stack=stack)
+    assert m["falls"] == 0
+    assert m["progress_x_m"] > 3.0
+    assert m["distance_m"] > 4.0
+
+
+@pytest.mark.parametrize("name", ["matrix/anymal_c-rough-S1", "matrix/hyq-slope-S3", "matrix/anymal_c-blocks-S3"])
+def test_short_matrix_scenarios_report_finite_metrics(name):
+    m = scenario_metrics(name, duration=5.0)
+    assert all(np.isfinite(m[k]["mean"]) for k in ("roll", "pitch", "height", "LF-X", "RH-Z"))
+    assert np.isfinite(m["velocity_error"]["vx"]) and m["controller_us"]["median"] > 0
+
+
+def test_terrain_estimate_on_the_slope():
+    sc = load_scenario("matrix/hyq-slope-S1")
+    sim = Simulation("hyq", terrain=sc.terrain, **sc.controller)
+    log = sim.run(14.0, CommandSchedule([CommandPoint(**c) for c in sc.command]))
+    x = log.arrays["qpos"][:, 0]
+    on_slope = (x > 1.8) & (x < 4.0)
+    assert on_slope.sum() > 2000
+    pitch_est = log.column("controller", "terrain_pitch")[on_slope]
+    assert np.median(pitch_est) == pytest.approx(-math.radians(10.0), abs=0.04)
+    # ... and the trunk follows it (Sec. 4.6): the base pitch reference includes it.
+    assert np.median(log.column("controller", "pitch_reference")[on_slope]) < -0.1
+
+
+def test_disturbance_pushes_the_trunk():
+    def lateral(pushes):
+        sim = Simulation("hyq")
+        log = sim.run(3.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True)]), disturbances=pushes)
+        i = np.searchsorted(log.t, 3.0 + 1.6)
+        return log.arrays["qpos"][i, 1], sim.data.xfrc_applied.copy()
+    y0, _ = lateral([])
+    y1, xfrc = lateral([Disturbance(t=1.0, duration=0.5, force=(0.0, 200.0, 0.0))])
+    assert y1 - y0 > 0.02  # pushed to the left
+    assert np.abs(xfrc).max() < 1e-9  # released after its duration
+
+
+def test_run_directory_plots_table3_and_results(tmp_path):
+    sc = load_scenario("hyq-trunk-disturbance").shortened(3.0)
+    m = run_scenario(sc, tmp_path)
+    d = tmp_path / "hyq-trunk-disturbance"
+    for f in ("log.npz", "metrics.json", "summary.json", "tracking.png", "contacts.png", "scenario.toml",
+              "versions.json", "table3.md"):
+        assert (d / f).is_file(), f
+    assert (d / "tracking.png").stat().st_size > 20000  # a real figure, not an empty canvas
+    assert json.loads((d / "metrics.json").read_text())["scenario"] == sc.name
+    assert "mujoco" in json.loads((d / "versions.json").read_text())
+    assert "| LF-Z |" in (d / "table3.md").read_text()
+    table = results_markdown([m, {"scenario": "x", "robot": "hyq", "terrain": "flat", "stack": "S1", "error": "boom"}])
+    assert table.count("\n") == 3 and "| hyq-trunk-disturbance | hyq | flat | S1 |" in table and "error: boom" in table
+
+
+def test_scenarios_command_runs_in_parallel(tmp_path, capsys):
+    from legato.cli import main
+
+    assert main(["scenarios", "--only", "named", "--duration", "2", "--workers", "2", "--out", str(tmp_path)]) == 0
+    results = json.loads((tmp_path / "results.json").read_text())
+    assert len(results["results"]) == len(available_scenarios()) and results["workers"] == 2
+    assert (tmp_path / "results.md").read_text().count("\n") == len(available_scenarios()) + 2
+
+
+def test_video(tmp_path):
+    from legato.sim.video import VideoRecorder
+
+    sim = Simulation("hyq")
+    try:
+        rec = VideoRecorder(sim, tmp_path / "v.mp4", fps=10, width=320, height=180)
+    except Exception as exc:  # no offscreen GL on this machine
+        pytest.skip(f"offscreen rendering unavailable: {exc}")
+    sim.run(0.5, CommandSchedule([]), walk_start=0.5, viewer=rec, log=False)
+    path = rec.close()
+    assert rec.frames == 10 and path.stat().st_size > 1000
+    assert path.read_bytes()[4:8] == b"ftyp"  # an MP4 container
