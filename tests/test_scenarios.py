@@ -7,7 +7,6 @@ import mujoco
 import numpy as np
 import pytest
 
-import legato
 from legato import errors
 from legato.metrics import PAPER_TABLE3, compute_metrics, path_length, table3_markdown, tracking_stats
 from legato.scenario import (Scenario, available_scenarios, load_scenario, matrix_scenarios, results_markdown,

@@ -80,7 +80,6 @@ def _run(args) -> int:
         schedule = CommandSchedule([CommandPoint(t=0.0, vx=args.vx, vy=args.vy, yaw_rate=args.yaw_rate,
                                                  roll=args.roll, pitch=args.pitch, height=args.height,
                                                  gait=args.gait, walk=True)])
-    viewer = None
     if args.viewer:
         if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
             print("legato run --viewer: no display (DISPLAY and WAYLAND_DISPLAY are unset); "

@@ -28,7 +28,7 @@ from legato._core import (
     Stack,
     WholeBodyController,
 )
-from legato.errors import InvalidParameterError, UnknownNameError
+from legato.errors import UnknownNameError
 from legato.robots import RobotProfile, load_robot
 
 __all__ = ["StandardTasks", "Controller", "make_controller", "s1", "s3"]

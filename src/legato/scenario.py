@@ -19,8 +19,6 @@ import time
 import tomllib
 from pathlib import Path
 
-import numpy as np
-
 from legato.errors import InvalidParameterError, UnknownNameError
 
 __all__ = ["Scenario", "available_scenarios", "load_scenario", "matrix_scenarios", "run_scenario",

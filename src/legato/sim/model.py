@@ -140,7 +140,6 @@ def build_spec(urdf_path: str | Path, joint_names: list[str], foot_names: list[s
         floor.rgba = [0.75, 0.78, 0.8, 1.0]
         spec.worldbody.add_light(pos=[0, 0, 4], dir=[0, 0, -1], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
 
-    wanted = set(joint_names)
     found_joints = []
 
     def add_link(body, name: str):
@@ -194,7 +193,7 @@ def build_spec(urdf_path: str | Path, joint_names: list[str], foot_names: list[s
                 geom.quat = _quat_wxyz(R)
                 _robot_geom(geom, opt)
         if name in foot_names:
-            site = body.add_site(name=f"{name}_site", size=[0.01, 0, 0])
+            body.add_site(name=f"{name}_site", size=[0.01, 0, 0])
             has_sphere = any(
                 c.find("geometry") is not None and len(c.find("geometry")) and c.find("geometry")[0].tag == "sphere"
                 for c in link.findall("collision")

@@ -21,7 +21,6 @@ import numpy as np
 
 import mujoco
 
-from legato._core import LocomotionMode
 from legato.errors import InvalidParameterError, UnknownNameError
 from legato.locomotion import command as make_command
 from legato.locomotion import make_locomotion
@@ -244,12 +243,13 @@ class Simulation:
         self.gyro_bias = self.rng.normal(0.0, self.noise.gyro_bias_std, 3) if self.noise.gyro_bias_std > 0 else np.zeros(3)
         self.n = self.robot_model.n_joints
         self.nf = self.robot_model.n_feet
+        self._ran = False
         self._trunk_geoms = self._non_foot_geoms()
         self._root_geoms = np.array([g for g in self._trunk_geoms
                                      if self.model.geom_bodyid[g] == self.sim.root_body], dtype=int)
         self.foot_radius = float(max(self.model.geom_size[g][0] for g in self.sim.foot_geoms))
         self._foot_zone = 2.0 * self.foot_radius + 0.01
-        self.reset()
+        self._place_robot()
 
     # ------------------------------------------------------------------ set-up
     def _hook(self, user_hook):
@@ -268,7 +268,7 @@ class Simulation:
         robot = [g for g in range(m.ngeom) if m.geom_contype[g] == 1 and m.geom_conaffinity[g] == 0]
         return np.array(sorted(set(robot) - set(self.sim.foot_geoms)), dtype=int)
 
-    def reset(self) -> None:
+    def _place_robot(self) -> None:
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
         qpos_j = self.sim.qpos_joints
@@ -291,8 +291,6 @@ class Simulation:
                 break
             d.qpos[2] += -dist.min() + 1e-4
             mujoco.mj_forward(m, d)
-        self.ctrl_obj_reset()
-        sd = d.sensordata
         sl = self.sim.sensor_slices
         self._quat_idx = np.array([sl["quat"].start + 1, sl["quat"].start + 2, sl["quat"].start + 3, sl["quat"].start])
         self._gyro_sl, self._q_sl, self._dq_sl, self._tau_sl = sl["gyro"], sl["q"], sl["dq"], sl["tau"]
@@ -302,12 +300,6 @@ class Simulation:
                        self.inputs[7 + 2 * n:])
         self._contact_adr = [m.sensor_adr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_contact")]
                              for f in self.profile.feet]
-        _ = sd
-
-    def ctrl_obj_reset(self) -> None:
-        # The controller keeps its state; a fresh Simulation is the way to rerun. Nothing to do
-        # on the first reset.
-        pass
 
     def read_sensors(self) -> None:
         sd = self.data.sensordata
@@ -362,18 +354,21 @@ class Simulation:
 
     # ------------------------------------------------------------------ running
     def run(self, duration: float, schedule: CommandSchedule | None = None, walk_start: float = 3.0,
-            stand_up_at: float = 0.2, log: bool = True, progress=None, realtime: bool = False,
-            viewer=None, disturbances=None) -> RunLog:
+            stand_up_at: float = 0.2, log: bool = True, progress=None, viewer=None,
+            disturbances=None) -> RunLog:
         """Simulates stand-up, then `duration` seconds from `walk_start` on under `schedule`
         (times relative to the walk start). Returns the log and the summary."""
         if not (duration > 0):
             raise InvalidParameterError(f"duration must be > 0 s, got {duration}")
+        if self._ran:
+            raise InvalidParameterError("a Simulation runs once (the controller keeps its state); make a new one")
+        self._ran = True
         schedule = schedule or CommandSchedule.constant("trot")
         schedule.reset()
         m, d, ctrl = self.model, self.data, self.ctrl
         total = walk_start + duration
         n_ticks = int(round(total / self.dt))
-        n, nf = self.n, self.nf
+        nf = self.nf
         fields = list(ctrl.log_fields())
         ctrl_log = np.zeros((n_ticks, len(fields))) if log else None
         inputs_log = np.zeros((n_ticks, self.inputs.size)) if log else None
@@ -442,7 +437,7 @@ class Simulation:
                 progress(k * self.dt, total)
         wall = time.perf_counter() - wall0
         t = np.arange(n_ticks) * self.dt
-        n_cols = {"controller": fields}
+        controller_columns = {"controller": fields}
         arrays = {}
         columns = {}
         if log:
@@ -459,7 +454,7 @@ class Simulation:
             }
             feet = self.profile.feet
             columns = {
-                **n_cols,
+                **controller_columns,
                 "inputs": ["quat_x", "quat_y", "quat_z", "quat_w", "gyro_x", "gyro_y", "gyro_z",
                            *[f"q_{j}" for j in names], *[f"dq_{j}" for j in names], *[f"tau_{j}" for j in names]],
                 "qpos": ["base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz", *[f"q_{j}" for j in names]],
