@@ -162,6 +162,17 @@ def test_touchdowns_are_haptic_during_a_trot():
         assert (fz > 20.0).all(), f"leg {i}: touch-down without ground contact"
 
 
+@pytest.mark.parametrize("robot", ROBOTS)
+def test_dropped_robot_stands_up_and_walks(robot):
+    """Start-up from a drop (15 cm above the ground, nominal posture) as well as from lying."""
+    sim = Simulation(robot, start="drop")
+    z0 = sim.data.qpos[2]
+    log = sim.run(3.0, CommandSchedule([CommandPoint(t=0.0, vx=0.2, gait="trot", walk=True)]))
+    assert log.arrays["qpos"][:, 2].min() < z0 - 0.1  # it fell onto its feet first
+    assert_upright(log)
+    assert log.arrays["qpos"][-1, 0] > 0.3
+
+
 def test_stand_down():
     sim = Simulation("hyq")
     log = sim.run(4.0, CommandSchedule([CommandPoint(t=0.0, stand_down=True)]), walk_start=3.0)

@@ -187,9 +187,9 @@ def test_rough_terrain_scenario_crosses_three_metres(stack):
     assert m["distance_m"] > 4.0
 
 
-@pytest.mark.parametrize("name", ["matrix/anymal_c-rough-S1", "matrix/hyq-slope-S3", "matrix/anymal_c-blocks-S3"])
+@pytest.mark.parametrize("name", [s.name for s in matrix_scenarios()])
 def test_short_matrix_scenarios_report_finite_metrics(name):
-    m = scenario_metrics(name, duration=5.0)
+    m = scenario_metrics(name, duration=4.0)
     assert all(np.isfinite(m[k]["mean"]) for k in ("roll", "pitch", "height", "LF-X", "RH-Z"))
     assert np.isfinite(m["velocity_error"]["vx"]) and m["controller_us"]["median"] > 0
 
