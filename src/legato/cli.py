@@ -117,34 +117,35 @@ def _run_viewer(sim, schedule, args) -> int:  # pragma: no cover - needs a displ
 
     from legato.locomotion import command
 
-    state = {"vx": args.vx, "vy": args.vy, "wz": args.yaw_rate}
+    # The key callback runs on the viewer's thread and only edits this dict; the simulation
+    # loop applies it (the viewer keeps its callback until exit: it must not hold the robot).
+    state = {"vx": args.vx, "vy": args.vy, "wz": args.yaw_rate, "gait": None, "changed": False}
 
     def key(keycode):
         step = 0.05
-        if keycode == 265:
-            state["vx"] += step
-        elif keycode == 264:
-            state["vx"] -= step
-        elif keycode == 263:
-            state["vy"] += step
-        elif keycode == 262:
-            state["vy"] -= step
-        elif keycode == ord(","):
-            state["wz"] += 0.1
-        elif keycode == ord("."):
-            state["wz"] -= 0.1
+        moves = {265: ("vx", step), 264: ("vx", -step), 263: ("vy", step), 262: ("vy", -step),
+                 ord(","): ("wz", 0.1), ord("."): ("wz", -0.1)}
+        if keycode in moves:
+            name, delta = moves[keycode]
+            state[name] += delta
         elif keycode == ord(" "):
             state.update(vx=0.0, vy=0.0, wz=0.0)
         elif keycode in (ord("T"), ord("t")):
-            sim.ctrl.set_gait("trot")
+            state["gait"] = "trot"
         elif keycode in (ord("C"), ord("c")):
-            sim.ctrl.set_gait("crawl")
-        sim.ctrl.set_command(command(state["vx"], state["vy"], state["wz"]))
+            state["gait"] = "crawl"
+        state["changed"] = True
 
     with mujoco.viewer.launch_passive(sim.model, sim.data, key_callback=key) as v:
         wall0 = time.perf_counter()
 
         def sync(s, k):
+            if state["changed"]:
+                state["changed"] = False
+                s.ctrl.set_command(command(state["vx"], state["vy"], state["wz"]))
+                if state["gait"]:
+                    s.ctrl.set_gait(state["gait"])
+                    state["gait"] = None
             if k % 16 == 0:
                 v.sync()
                 lag = k * s.dt - (time.perf_counter() - wall0)
