@@ -101,7 +101,7 @@ struct LocomotionCommand {
 };
 
 struct LocomotionTimings {
-  double wpg_us = 0.0;    ///< estimators, scheduler, planner, trajectories, CLIK
+  double wpg_us = 0.0;    ///< model update (Pinocchio), estimators, scheduler, planner, trajectories, CLIK
   double wbc_us = 0.0;    ///< the whole-body controller (its own breakdown in wbc().timings())
   double total_us = 0.0;
 };
