@@ -436,6 +436,7 @@ NB_MODULE(_core, m) {
       .def_rw("height", &LocomotionCommand::height)
       .def_rw("step_height", &LocomotionCommand::step_height);
   nb::class_<LocomotionTimings>(m, "LocomotionTimings")
+      .def_ro("model_us", &LocomotionTimings::model_us)
       .def_ro("wpg_us", &LocomotionTimings::wpg_us)
       .def_ro("wbc_us", &LocomotionTimings::wbc_us)
       .def_ro("total_us", &LocomotionTimings::total_us);
@@ -534,7 +535,7 @@ NB_MODULE(_core, m) {
              *o++ = c.timings().total_us;
              *o++ = c.timings().wpg_us;
              *o++ = c.timings().wbc_us;
-             *o++ = c.wbc().timings().model_update_us;
+             *o++ = c.timings().model_us;
              *o++ = c.wbc().timings().qp_solve_us;
              *o++ = c.terrain_inclination().x();
              *o++ = c.terrain_inclination().y();

@@ -585,6 +585,8 @@ const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4
   const auto t0 = std::chrono::steady_clock::now();
   detail::check_vector(tau_measured, n_, "tau_measured");
   model_->update(quat, gyro, q, dq);  // checks the other inputs
+  const auto t_model = std::chrono::steady_clock::now();
+  timings_.model_us = std::chrono::duration<double, std::micro>(t_model - t0).count();
   q_ = q;
   dq_ = dq;
   tau_meas_ = tau_measured;
@@ -603,9 +605,9 @@ const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4
       dq_ref_.setZero();
       tau_.setZero();
       yaw_initialized_ = false;
-      timings_.wpg_us = us_since(t0);
+      timings_.wpg_us = us_since(t_model);
       timings_.wbc_us = 0.0;
-      timings_.total_us = timings_.wpg_us;
+      timings_.total_us = us_since(t0);
       return tau_;
     case LocomotionMode::StandingUp:
     case LocomotionMode::StandingDown: {
@@ -685,7 +687,7 @@ const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4
   }
   set_references();
   const auto t1 = std::chrono::steady_clock::now();
-  timings_.wpg_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+  timings_.wpg_us = std::chrono::duration<double, std::micro>(t1 - t_model).count();
 
   wbc_->compute();
   const Vector& tau = wbc_->torques();

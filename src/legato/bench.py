@@ -67,10 +67,10 @@ def bench_loop(robot: str = "hyq", duration: float = 20.0, stacks=("S1", "S3"), 
     print(f"closed loop, {robot} trot at {vx} m/s, {duration:.0f} s walking after a 3 s stand-up, "
           f"{repeats} runs each (median of runs)", file=out)
     print(f"{'stack':5s} {'log':4s} {'RTF':>6s} {'wall s':>7s} {'ctrl median us':>15s} {'ctrl p99 us':>12s} "
-          f"{'wpg us':>7s} {'mj_step+py us':>14s}", file=out)
+          f"{'model us':>9s} {'wpg us':>7s} {'mj_step+py us':>14s}", file=out)
     for stack in stacks:
         for log in (True, False):
-            rtf, wall, med, p99, wpg, rest = [], [], [], [], [], []
+            rtf, wall, med, p99, wpg, rest, model = [], [], [], [], [], [], []
             for _ in range(repeats):
                 sim = Simulation(robot, stack=stack)
                 schedule = CommandSchedule.constant("trot", vx=vx)
@@ -83,6 +83,7 @@ def bench_loop(robot: str = "hyq", duration: float = 20.0, stacks=("S1", "S3"), 
                     med.append(np.median(total))
                     p99.append(np.percentile(total, 99))
                     wpg.append(np.median(c[walk, col("time_wpg_us")]))
+                    model.append(np.median(c[walk, col("time_model_us")]))
                     rtf.append(res.summary["real_time_factor"])
                     wall.append(res.summary["wall_s"])
                     rest.append(1e6 * res.summary["wall_s"] / len(res.t) - np.mean(c[:, col("time_total_us")]))
@@ -94,9 +95,10 @@ def bench_loop(robot: str = "hyq", duration: float = 20.0, stacks=("S1", "S3"), 
                    "wall_s": float(np.median(wall))}
             if med:
                 row.update(controller_median_us=float(np.median(med)), controller_p99_us=float(np.median(p99)),
-                           wpg_median_us=float(np.median(wpg)), other_us_per_tick=float(np.median(rest)))
+                           wpg_median_us=float(np.median(wpg)), model_median_us=float(np.median(model)),
+                           other_us_per_tick=float(np.median(rest)))
             rows.append(row)
             print(f"{stack:5s} {'yes' if log else 'no':4s} {row['real_time_factor']:6.1f} {row['wall_s']:7.2f} "
-                  + (f"{row['controller_median_us']:15.1f} {row['controller_p99_us']:12.1f} {row['wpg_median_us']:7.1f} "
+                  + (f"{row['controller_median_us']:15.1f} {row['controller_p99_us']:12.1f} {row['model_median_us']:9.1f} {row['wpg_median_us']:7.1f} "
                      f"{row['other_us_per_tick']:14.1f}" if med else ""), file=out, flush=True)
     return rows

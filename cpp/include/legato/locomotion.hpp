@@ -101,8 +101,9 @@ struct LocomotionCommand {
 };
 
 struct LocomotionTimings {
-  double wpg_us = 0.0;    ///< model update (Pinocchio), estimators, scheduler, planner, trajectories, CLIK
-  double wbc_us = 0.0;    ///< the whole-body controller (its own breakdown in wbc().timings())
+  double model_us = 0.0;  ///< RobotModel::update (Pinocchio), shared by the WPG and the WBC
+  double wpg_us = 0.0;    ///< estimators, scheduler, planner, trajectories, CLIK, references
+  double wbc_us = 0.0;    ///< the whole-body controller's tasks, QPs and torques
   double total_us = 0.0;
 };
 
