@@ -410,6 +410,7 @@ NB_MODULE(_core, m) {
       .def_rw("height_estimate_rate", &LocomotionParameters::height_estimate_rate)
       .def_rw("max_height_correction", &LocomotionParameters::max_height_correction)
       .def_rw("linear_acceleration_limit", &LocomotionParameters::linear_acceleration_limit)
+      .def_rw("max_stride", &LocomotionParameters::max_stride)
       .def_rw("yaw_acceleration_limit", &LocomotionParameters::yaw_acceleration_limit)
       .def_rw("orientation_rate", &LocomotionParameters::orientation_rate)
       .def_rw("stance_kp", &LocomotionParameters::stance_kp)

@@ -173,6 +173,15 @@ def test_dropped_robot_stands_up_and_walks(robot):
     assert log.arrays["qpos"][-1, 0] > 0.3
 
 
+def test_command_beyond_reach_is_scaled_not_fallen_for():
+    """1 m/s asks a stance foot to travel 0.52 m: the twist in use is scaled to max_stride."""
+    log = run("hyq", vx=1.0, duration=8.0)
+    assert_upright(log)
+    loco = legato.make_locomotion("hyq")
+    v_max = loco.parameters.max_stride / loco.gait.stance_time
+    assert 0.8 * v_max < log.summary["mean_velocity"]["vx"] < 1.15 * v_max
+
+
 def test_stand_down():
     sim = Simulation("hyq")
     log = sim.run(4.0, CommandSchedule([CommandPoint(t=0.0, stand_down=True)]), walk_start=3.0)

@@ -56,6 +56,7 @@ static void check_parameters(const LocomotionParameters& p, int n) {
   detail::check_positive(p.nominal_height, "LocomotionParameters.nominal_height");
   detail::check_positive(p.height_rate, "LocomotionParameters.height_rate");
   detail::check_positive(p.height_estimate_rate, "LocomotionParameters.height_estimate_rate");
+  detail::check_positive(p.max_stride, "LocomotionParameters.max_stride");
   detail::check_positive(p.max_height_correction, "LocomotionParameters.max_height_correction");
   detail::check_positive(p.linear_acceleration_limit, "LocomotionParameters.linear_acceleration_limit");
   detail::check_positive(p.yaw_acceleration_limit, "LocomotionParameters.yaw_acceleration_limit");
@@ -184,7 +185,10 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
     for (int i = 0; i < nf_; ++i) virtual_footholds_.col(i).head<2>() += com.head<2>();
   }
   hips_ = Matrix3X::Zero(3, nf_);
-  for (int i = 0; i < nf_; ++i) hips_.col(i) = model_->hip_position_base(i);
+  for (int i = 0; i < nf_; ++i) {
+    hips_.col(i) = model_->hip_position_base(i);
+    hip_radius_ = std::max(hip_radius_, hips_.col(i).head<2>().norm());
+  }
   height_ref_ = params_.nominal_height;
 }
 
@@ -653,8 +657,15 @@ const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4
       // The twist in use follows the command within acceleration limits (a step command from
       // standstill otherwise asks the first stride for the full speed).
       {
-        const Eigen::Vector3d target = mode_ == LocomotionMode::Walking && walk_requested_
-                                           ? command_.twist : Eigen::Vector3d::Zero();
+        Eigen::Vector3d target = mode_ == LocomotionMode::Walking && walk_requested_
+                                     ? command_.twist : Eigen::Vector3d::Zero();
+        // The legs' reach: a stance foot travels |v| T_stance relative to the base; the command
+        // is scaled down so that this stays within max_stride (a crawl at a trot's speed
+        // otherwise overreaches and falls).
+        const double t_st = scheduler_.gait().stance_time();
+        const double v = target.head<2>().norm() + std::abs(target.z()) * hip_radius_;
+        const double v_max = params_.max_stride / t_st;
+        if (v > v_max) target *= v_max / v;
         const double a_lin = params_.linear_acceleration_limit * params_.dt;
         const double a_yaw = params_.yaw_acceleration_limit * params_.dt;
         twist_.x() = rate_limit(twist_.x(), target.x(), a_lin);

@@ -57,6 +57,9 @@ struct LocomotionParameters {
   double height_estimate_rate = 0.2;
   double max_height_correction = 0.1;  ///< |Eq. 32's error| is clamped to this [m]
   double linear_acceleration_limit = 0.5;  ///< on the commanded vx, vy [m/s^2]
+  /// Longest travel of a stance foot relative to the base [m]: the commanded twist is scaled
+  /// down to (|v| + |yaw rate| r_hip) T_stance <= max_stride.
+  double max_stride = 0.35;
   double yaw_acceleration_limit = 1.0;     ///< on the commanded yaw rate [rad/s^2]
   double orientation_rate = 0.5;     ///< roll, pitch, yaw offset command rate limit [rad/s]
   /// Swing gains as joint impedances [N m/rad, N m s/rad]: pre-multiplied by the inverse of the
@@ -129,7 +132,7 @@ class LocomotionController {
   // --- commands ---
   void set_command(const LocomotionCommand& command);  ///< checks finiteness and ranges
   const LocomotionCommand& command() const { return command_; }
-  /// The twist in use: the command's, within the acceleration limits.
+  /// The twist in use: the command's, within the stride and acceleration limits.
   const Eigen::Vector3d& twist() const { return twist_; }
   void stand_up();    ///< from Idle, Down or StandingDown
   void stand_down();  ///< from Standing (or Walking: stops walking first)
@@ -234,6 +237,7 @@ class LocomotionController {
   bool capture_start_ = true;
   double yaw_ref_ = 0.0, height_est_ = 0.0, height_ref_ = 0.0, height_filtered_ = 0.0;
   bool height_filter_init_ = false;
+  double hip_radius_ = 0.0;  ///< largest horizontal hip distance from the base [m]
   bool yaw_initialized_ = false;
   int late_touchdowns_ = 0, touchdowns_ = 0, saturated_ = 0;
   LocomotionTimings timings_;
