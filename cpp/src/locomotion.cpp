@@ -25,6 +25,13 @@ double us_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// Joint velocities of a 3-joint leg for a foot velocity: damped least squares, well defined at
+/// the straight-knee singularity.
+Eigen::Vector3d damped_leg_solve(const Eigen::Matrix3d& J, const Eigen::Vector3d& foot_velocity) {
+  const Eigen::Matrix3d A = J * J.transpose() + 1e-6 * Eigen::Matrix3d::Identity();
+  return J.transpose() * A.llt().solve(foot_velocity);
+}
+
 Eigen::Vector4d rpy_to_quat_xyzw(double roll, double pitch, double yaw) {
   const Eigen::Quaterniond q = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                                Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
@@ -313,8 +320,7 @@ void LocomotionController::touchdown(int leg, bool timed_out) {
     const auto J = model_->foot_jacobian(leg);
     Eigen::Matrix3d Jl;
     for (int k = 0; k < 3; ++k) Jl.col(k) = J.col(6 + joints[k]);
-    const Eigen::Matrix3d A = Jl * Jl.transpose() + 1e-6 * Eigen::Matrix3d::Identity();
-    const Eigen::Vector3d dq = Jl.transpose() * A.llt().solve(lag);
+    const Eigen::Vector3d dq = damped_leg_solve(Jl, lag);
     for (int k = 0; k < 3; ++k) q_ref_(joints[k]) += dq(k);
   }
 }
@@ -496,9 +502,7 @@ void LocomotionController::clik() {
     // Base-frame foot velocity J qdot = R^T xdot_w - omega x p (the base's own rotation).
     const Eigen::Vector3d rhs = R_wb.transpose() * xdot_w - omega_b.cross(p_b);
     const Eigen::Matrix3d J = ref_leg_jac_.middleRows<3>(3 * i);
-    // Damped least squares: well defined at the straight-knee singularity.
-    const Eigen::Matrix3d A = J * J.transpose() + 1e-6 * Eigen::Matrix3d::Identity();
-    const Eigen::Vector3d qdot = J.transpose() * A.llt().solve(rhs);
+    const Eigen::Vector3d qdot = damped_leg_solve(J, rhs);
     const auto& leg = model_->leg_joints(i);
     for (int k = 0; k < 3; ++k) {
       const int j = leg[k];

@@ -26,7 +26,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["PAPER_TABLE3", "tracking_stats", "wrap", "path_length", "compute_metrics", "table3_markdown"]
+__all__ = ["PAPER_TABLE3", "tracking_stats", "wrap", "path_length", "quat_wxyz_to_rpy", "support_height",
+           "base_velocity_horizontal", "compute_metrics", "table3_markdown"]
 
 #: Raiola et al. 2020, Table 3 (HyQ, flat terrain, crawl then trot, orientation and height
 #: references): mean and standard deviation of the errors.
@@ -63,11 +64,35 @@ def path_length(xy: np.ndarray, stride: int = 100) -> float:
     return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum())
 
 
-def _rpy(quat_wxyz: np.ndarray) -> np.ndarray:
-    w, x, y, z = (quat_wxyz[:, i] for i in range(4))
+# ---------------------------------------------------------------- ground-truth signals of a log
+def quat_wxyz_to_rpy(q: np.ndarray) -> np.ndarray:
+    """Roll, pitch, yaw (ZYX) of quaternions (..., 4) in (w, x, y, z)."""
+    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     return np.stack([np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)),
                      np.arcsin(np.clip(2 * (w * y - z * x), -1, 1)),
-                     np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))], axis=1)
+                     np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))], axis=-1)
+
+
+def support_height(arrays: dict) -> np.ndarray:
+    """Ground truth of Eq. 17's quantity: the base height above the mean height of the feet in
+    contact (contact force above 1 N); NaN where no foot is in contact."""
+    n = len(arrays["qpos"])
+    feet_z = arrays["feet"].reshape(n, -1, 3)[:, :, 2]
+    contact = arrays["contact_forces"].reshape(n, -1, 3)[:, :, 2] > 1.0
+    with np.errstate(invalid="ignore", divide="ignore"):
+        support = np.where(contact, feet_z, 0.0).sum(axis=1) / contact.sum(axis=1)
+    return arrays["qpos"][:, 2] - support
+
+
+def base_velocity_horizontal(qpos: np.ndarray, qvel: np.ndarray) -> tuple:
+    """Forward and lateral base velocity in H, and the yaw rate in W, from MuJoCo's state."""
+    yaw = quat_wxyz_to_rpy(qpos[:, 3:7])[:, 2]
+    vx = np.cos(yaw) * qvel[:, 0] + np.sin(yaw) * qvel[:, 1]
+    vy = -np.sin(yaw) * qvel[:, 0] + np.cos(yaw) * qvel[:, 1]
+    w, x, y, z = (qpos[:, 3 + i] for i in range(4))
+    # Third row of the rotation matrix times the angular velocity in the base frame.
+    wz = (2 * (x * z - w * y)) * qvel[:, 3] + (2 * (y * z + w * x)) * qvel[:, 4] + (1 - 2 * (x * x + y * y)) * qvel[:, 5]
+    return vx, vy, wz
 
 
 def compute_metrics(log, feet=None, labels=("LF", "RH")) -> dict:
@@ -79,7 +104,7 @@ def compute_metrics(log, feet=None, labels=("LF", "RH")) -> dict:
     c = a["controller"]
     col = cols["controller"].index
     qpos, qvel = a["qpos"], a["qvel"]
-    rpy = _rpy(qpos[:, 3:7])
+    rpy = quat_wxyz_to_rpy(qpos[:, 3:7])
     s = log.summary
     start = log.walk_start + 1.0
     end = log.walk_start + s["fall_time_s"] if s.get("fell") and s.get("fall_time_s") is not None else t[-1] + dt
@@ -92,11 +117,7 @@ def compute_metrics(log, feet=None, labels=("LF", "RH")) -> dict:
     m["yaw"] = tracking_stats(rpy[win, 2], c[win, col("yaw_reference")], angle=True)
     nf = len(log.meta["feet"])
     feet_w = a["feet"].reshape(len(t), nf, 3)
-    grf = a["contact_forces"].reshape(len(t), nf, 3)
-    contact = grf[:, :, 2] > 1.0
-    with np.errstate(invalid="ignore", divide="ignore"):
-        support = np.where(contact, feet_w[:, :, 2], 0.0).sum(axis=1) / contact.sum(axis=1)
-    m["height"] = tracking_stats((qpos[:, 2] - support)[win], c[win, col("height_reference")])
+    m["height"] = tracking_stats(support_height(a)[win], c[win, col("height_reference")])
     names = log.meta["feet"]
     for foot, label in zip(feet, labels):
         i = names.index(foot)
@@ -104,11 +125,7 @@ def compute_metrics(log, feet=None, labels=("LF", "RH")) -> dict:
         for k, axis in enumerate("XYZ"):
             ref = c[:, col(f"foot_reference_{i}_{'xyz'[k]}")]
             m[f"{label}-{axis}"] = tracking_stats(rel[win, k], ref[win])
-    yaw = rpy[:, 2]
-    vx = np.cos(yaw) * qvel[:, 0] + np.sin(yaw) * qvel[:, 1]
-    vy = -np.sin(yaw) * qvel[:, 0] + np.cos(yaw) * qvel[:, 1]
-    w, x, y, z = (qpos[:, 3 + i] for i in range(4))
-    wz = (2 * (x * z - w * y)) * qvel[:, 3] + (2 * (y * z + w * x)) * qvel[:, 4] + (1 - 2 * (x * x + y * y)) * qvel[:, 5]
+    vx, vy, wz = base_velocity_horizontal(qpos, qvel)
     cmd = a["command"]
     m["velocity_error"] = {
         "vx": float(np.mean(np.abs(vx[win] - cmd[win, 0]))),

@@ -6,6 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
+from legato.metrics import quat_wxyz_to_rpy, support_height
+
 __all__ = ["plot_tracking", "plot_contacts"]
 
 
@@ -18,13 +20,6 @@ def _plt():
     return plt
 
 
-def _rpy(q):
-    w, x, y, z = (q[:, i] for i in range(4))
-    return np.stack([np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)),
-                     np.arcsin(np.clip(2 * (w * y - z * x), -1, 1)),
-                     np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))], axis=1)
-
-
 def plot_tracking(log, path, feet=None, labels=("LF", "RH"), title=None) -> Path:
     """Fig. 9: roll, pitch, yaw and height against their references (left); X, Y, Z of two feet
     relative to the base against the WPG's references (right). Ground truth from MuJoCo."""
@@ -35,19 +30,15 @@ def plot_tracking(log, path, feet=None, labels=("LF", "RH"), title=None) -> Path
     a, col = log.arrays, log.columns["controller"].index
     c = a["controller"]
     q = a["qpos"]
-    rpy = _rpy(q[:, 3:7])
+    rpy = quat_wxyz_to_rpy(q[:, 3:7])
     nf = len(log.meta["feet"])
     feet_w = a["feet"].reshape(len(t), nf, 3)
-    grf = a["contact_forces"].reshape(len(t), nf, 3)
-    contact = grf[:, :, 2] > 1.0
-    with np.errstate(invalid="ignore", divide="ignore"):
-        support = np.where(contact, feet_w[:, :, 2], 0.0).sum(axis=1) / contact.sum(axis=1)
     show = t >= -1.0
     fig, axes = plt.subplots(4, 2, figsize=(13, 9), sharex=True)
     refs = [("roll", rpy[:, 0], c[:, col("roll_reference")], "rad"),
             ("pitch", rpy[:, 1], c[:, col("pitch_reference")], "rad"),
             ("yaw", np.unwrap(rpy[:, 2]), np.unwrap(c[:, col("yaw_reference")]), "rad"),
-            ("height", q[:, 2] - support, c[:, col("height_reference")], "m")]
+            ("height", support_height(a), c[:, col("height_reference")], "m")]
     for ax, (name, meas, ref, unit) in zip(axes[:, 0], refs):
         ax.plot(t[show], ref[show], "--", color="tab:red", lw=1.2, label="reference")
         ax.plot(t[show], meas[show], color="tab:blue", lw=1.0, label="measured")

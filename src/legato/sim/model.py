@@ -326,7 +326,6 @@ def build_model(urdf_path: str | Path, joint_names: list[str], foot_names: list[
     foot_sites = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, f"{f}_site") for f in foot_names]
     if min(foot_geoms) < 0 or min(foot_sites) < 0:
         raise ModelError(f"feet {foot_names} have no sphere or site in the MuJoCo model")
-    root_body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, ET.parse(str(urdf_path)).getroot().find("link").get("name"))
     root_body = int(model.jnt_bodyid[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, "root")])
     adr = model.sensor_adr
     sid = lambda name: mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, name)  # noqa: E731

@@ -24,6 +24,7 @@ import mujoco
 from legato.errors import InvalidParameterError, UnknownNameError
 from legato.locomotion import command as make_command
 from legato.locomotion import make_locomotion
+from legato.metrics import base_velocity_horizontal, quat_wxyz_to_rpy, support_height  # noqa: F401 (re-exported)
 from legato.robots import load_robot
 from legato.sim.model import RobotSimModel, SimModelOptions, build_model
 
@@ -204,14 +205,6 @@ class RunLog:
         return self.arrays[array][:, self.columns[array].index(name)]
 
 
-def quat_wxyz_to_rpy(q: np.ndarray) -> np.ndarray:
-    """Roll, pitch, yaw (ZYX) of quaternions (..., 4) in (w, x, y, z)."""
-    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-    pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1, 1))
-    yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-    return np.stack([roll, pitch, yaw], axis=-1)
-
 
 class Simulation:
     """A robot, its MuJoCo model and its locomotion controller, stepped together at 1 kHz."""
@@ -240,6 +233,7 @@ class Simulation:
         self.seed = int(seed)
         self.rng = np.random.default_rng(self.seed)
         self.noise = noise or SensorNoise()
+        self._noisy = self.noise.any()  # once: read_sensors runs every tick
         self.gyro_bias = self.rng.normal(0.0, self.noise.gyro_bias_std, 3) if self.noise.gyro_bias_std > 0 else np.zeros(3)
         self.n = self.robot_model.n_joints
         self.nf = self.robot_model.n_feet
@@ -310,7 +304,7 @@ class Simulation:
         dq[:] = sd[self._dq_sl]
         tau[:] = sd[self._tau_sl]
         nz = self.noise
-        if nz.any():
+        if self._noisy:
             rng = self.rng
             if nz.orientation_std > 0:
                 dtheta = rng.normal(0.0, nz.orientation_std, 3)
@@ -380,6 +374,7 @@ class Simulation:
         bad_contacts = np.zeros(n_ticks, dtype=np.int32)
         trunk_contacts = np.zeros(n_ticks, dtype=np.int32)
         row = np.zeros(len(fields))
+        total_col = fields.index("time_total_us")
         quat, gyro, q, dq, tau = self._views
         ctrl_arr = d.ctrl
         sites = np.array(self.sim.foot_sites)
@@ -426,7 +421,8 @@ class Simulation:
                 grf_log[k] = -sd[contact_rows]
                 st = schedule.state
                 cmd_log[k] = [st[c] for c in cmd_keys]
-            ctrl_times[k] = ctrl.timings.total_us
+            # The tick's time: from the row just written, or (not logging) from the controller.
+            ctrl_times[k] = row[total_col] if log else ctrl.timings.total_us
             if k % 10 == 0 and d.ncon:
                 bad_contacts[k] = self.non_foot_contacts()
                 trunk_contacts[k] = self.trunk_contacts()
@@ -507,10 +503,7 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, bad_contacts, wall
     walk = t >= walk_start
     # Skip the first second of walking: the command ramps in and the first steps start.
     steady = t >= walk_start + min(1.0, 0.25 * (t[-1] - walk_start))
-    yaw = rpy[:, 2]
-    vx_h = np.cos(yaw) * qvel[:, 0] + np.sin(yaw) * qvel[:, 1]
-    vy_h = -np.sin(yaw) * qvel[:, 0] + np.cos(yaw) * qvel[:, 1]
-    wz = _world_yaw_rate(qpos[:, 3:7], qvel[:, 3:6])
+    vx_h, vy_h, wz = base_velocity_horizontal(qpos, qvel)
     i0 = np.argmax(walk)
     disp = qpos[-1, :2] - qpos[i0, :2]
     ref_r, ref_p = c[:, col("roll_reference")], c[:, col("pitch_reference")]
@@ -521,12 +514,7 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, bad_contacts, wall
     falls = fall_ticks.size > 0
     trunk_contact_ticks = int((bad_contacts[walk] > 0).sum())
     stand_ok = (c[:, col("mode")] == 2) | (c[:, col("mode")] == 3)  # Standing or Walking
-    # Ground truth of Eq. 17's quantity: the base above the feet that are in contact (MuJoCo).
-    feet_z = arrays["feet"].reshape(len(t), -1, 3)[:, :, 2]
-    in_contact = arrays["contact_forces"].reshape(len(t), -1, 3)[:, :, 2] > 1.0
-    with np.errstate(invalid="ignore", divide="ignore"):
-        support_z = np.where(in_contact, feet_z, 0.0).sum(axis=1) / in_contact.sum(axis=1)
-    height_err = qpos[:, 2] - support_z - c[:, col("height_reference")]
+    height_err = support_height(arrays) - c[:, col("height_reference")]
     height_err = np.where(np.isfinite(height_err), height_err, 0.0)
 
     def stats(x):
@@ -561,12 +549,3 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, bad_contacts, wall
         "real_time_factor": float((t[-1] + dt) / wall),
     }
     return s
-
-
-def _world_yaw_rate(quat_wxyz: np.ndarray, omega_local: np.ndarray) -> np.ndarray:
-    w, x, y, z = (quat_wxyz[:, i] for i in range(4))
-    # Third row of the rotation matrix times the local angular velocity.
-    r20 = 2 * (x * z - w * y)
-    r21 = 2 * (y * z + w * x)
-    r22 = 1 - 2 * (x * x + y * y)
-    return r20 * omega_local[:, 0] + r21 * omega_local[:, 1] + r22 * omega_local[:, 2]

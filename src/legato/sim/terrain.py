@@ -119,7 +119,6 @@ class Terrain:
         # the floor carries the flat pad alone.
         self._geom(spec, name="terrain_rough", type=mujoco.mjtGeom.mjGEOM_HFIELD, hfieldname="rough",
                    pos=[p["length"] / 2 - 1.0, 0.0, -amp - 0.002])
-        self.height_map = (np.linspace(-1.0, p["length"] - 1.0, nx), np.linspace(-p["width"] / 2, p["width"] / 2, ny), field)
 
     def _add_blocks(self, spec) -> None:
         p, rng = self.params, np.random.default_rng(self.seed)
