@@ -5,5 +5,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 . scripts/_venv.sh
-python -m pip install -q .
+python -m pip install -q ".[sim]"
 legato demo "$@"

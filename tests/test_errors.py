@@ -90,10 +90,15 @@ def test_errors_share_one_root():
 
 
 def test_bad_stack(ctrl):
-    with pytest.raises(errors.StackError, match="expects a Constraint"):
+    with pytest.raises(errors.StackError, match="'<<' expects a Constraint, got int"):
         ctrl.tasks.posture << 3
-    other = legato.make_controller("anymal_c")
-    with pytest.raises(errors.StackError):
-        # tasks of the same size but another robot are accepted; an empty stack is not
+    with pytest.raises(errors.StackError, match="needs at least one level"):
         legato.WholeBodyController(ctrl.model, ctrl.contacts, legato.Stack())
-    assert other.model.n_joints == 12
+    # A task built for a model of another size (HyQ with three feet: 27 variables, not 30).
+    three_feet = legato.RobotModel.from_urdf_file(str(ctrl.profile.urdf), ["lf_foot", "rf_foot", "lh_foot"])
+    with pytest.raises(errors.StackError, match="has 27 variables, the controller 30"):
+        legato.WholeBodyController(ctrl.model, ctrl.contacts, legato.Stack(legato.Level(legato.OrientationTask(three_feet))))
+    with pytest.raises(errors.InvalidParameterError, match="weight must be finite and >= 0"):
+        -1.0 * ctrl.tasks.posture
+    with pytest.raises(TypeError):
+        ctrl.tasks.posture + 3

@@ -14,7 +14,7 @@ ROBOTS = ["hyq", "anymal_c"]
 WALK_START = 3.0
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def run(robot, stack="S1", gait="trot", vx=0.0, vy=0.0, yaw_rate=0.0, duration=20.0, switch_at=None,
         noise=False, seed=0):
     sim = Simulation(robot, stack=stack, seed=seed,

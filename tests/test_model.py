@@ -3,7 +3,6 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-import legato
 from conftest import random_state
 
 

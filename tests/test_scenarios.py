@@ -7,17 +7,24 @@ import mujoco
 import numpy as np
 import pytest
 
+import legato
 from legato import errors
-from legato.metrics import PAPER_TABLE3, compute_metrics, path_length, table3_markdown, tracking_stats
-from legato.scenario import (Scenario, available_scenarios, load_scenario, matrix_scenarios, results_markdown,
-                             run_scenario)
+from legato.eval.metrics import PAPER_TABLE3, compute_metrics, path_length, table3_markdown, tracking_stats
+from legato.scenarios import (
+    Scenario,
+    available_scenarios,
+    load_scenario,
+    matrix_scenarios,
+    results_markdown,
+    run_scenario,
+)
 from legato.sim.runner import CommandPoint, CommandSchedule, Disturbance, Simulation
 from legato.sim.terrain import TERRAINS, Terrain
 
 FLAT = ["hyq-flat-orientation-height", "hyq-crawl-trot-switch", "anymal-orientation-height", "hyq-trunk-disturbance"]
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def scenario_metrics(name, stack=None, duration=None):
     sc = load_scenario(name)
     if stack:
@@ -62,7 +69,7 @@ def test_compute_metrics_on_synthetic_signals():
     roll_ref, pitch_ref, yaw_ref = 0.1 * np.sin(t), 0.05 * np.cos(t), 0.2 * t
     c[:, col("roll_reference")], c[:, col("pitch_reference")], c[:, col("yaw_reference")] = roll_ref, pitch_ref, yaw_ref
     q = a["qpos"]
-    q[:, 3:7] = np.array([_quat_wxyz(r + 0.01, p - 0.02, y + 0.03) for r, p, y in zip(roll_ref, pitch_ref, yaw_ref)])
+    q[:, 3:7] = np.array([_quat_wxyz(r + 0.01, p - 0.02, y + 0.03) for r, p, y in zip(roll_ref, pitch_ref, yaw_ref, strict=True)])
     # Height: base at 0.62, feet at 0.02, reference 0.55 -> error +0.05.
     q[:, :3] = np.c_[0.3 * t, 0 * t, 0.62 + 0 * t]
     feet = a["feet"].reshape(n, 4, 3)
@@ -188,15 +195,17 @@ def test_rough_terrain_scenario_crosses_three_metres(stack):
 
 
 @pytest.mark.parametrize("name", [s.name for s in matrix_scenarios()])
-def test_short_matrix_scenarios_report_finite_metrics(name):
+def test_short_matrix_scenarios_walk_without_falling(name):
     m = scenario_metrics(name, duration=4.0)
+    assert m["falls"] == 0, f"{name} fell at {m['fall_time_s']} s"
+    assert m["progress_x_m"] > 0.4, f"{name} advanced {m['progress_x_m']:.2f} m in 4 s at 0.2 m/s"
     assert all(np.isfinite(m[k]["mean"]) for k in ("roll", "pitch", "height", "LF-X", "RH-Z"))
     assert np.isfinite(m["velocity_error"]["vx"]) and m["controller_us"]["median"] > 0
 
 
 def test_terrain_estimate_on_the_slope():
     sc = load_scenario("matrix/hyq-slope-S1")
-    sim = Simulation("hyq", terrain=sc.terrain, **sc.controller)
+    sim = Simulation("hyq", legato.make_locomotion("hyq", **sc.controller), terrain=sc.terrain)
     log = sim.run(14.0, CommandSchedule([CommandPoint(**c) for c in sc.command]))
     x = log.arrays["qpos"][:, 0]
     on_slope = (x > 1.8) & (x < 4.0)

@@ -5,8 +5,8 @@ import pytest
 import qpsolvers
 
 import legato
-from legato import LinearTask, QpStatus, TickStatus
 from conftest import random_state
+from legato import LinearTask, QpStatus, TickStatus
 
 IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])
 
@@ -60,7 +60,7 @@ def qp_by_daqp(problem):
     C, l, u = np.array(problem.C), np.array(problem.l), np.array(problem.u)
     G = np.vstack([C, -C])
     h = np.r_[u, -l]
-    keep = np.abs(h) < 1e19
+    keep = np.abs(h) < legato.NO_BOUND
     lb = np.array(problem.lb)
     ub = np.array(problem.ub)
     return qpsolvers.solve_qp(H, g, G[keep], h[keep], np.array(problem.A), np.array(problem.b), lb, ub, solver="daqp")
@@ -72,7 +72,7 @@ def test_same_qp_by_an_independent_solver(stack, backend):
     ctrl = legato.make_controller("hyq", stack=stack, backend=backend)
     rng = np.random.default_rng(3)
     checked = 0
-    for trial in range(20):
+    for _ in range(20):
         for f in range(4):
             ctrl.contacts.set_stance(f, rng.random() < 0.75)
         quat, omega, q, v = random_state(rng, ctrl.profile.nominal_posture, 0.5)
@@ -86,7 +86,9 @@ def test_same_qp_by_an_independent_solver(stack, backend):
             # Compare the optimal costs (unique up to solver tolerance) and the solutions.
             # The optimal value is unique; x itself is only as unique as the regularization
             # (eta = 1e-6) makes it, so the values are compared, and x's feasibility.
-            cost = lambda z: 0.5 * z @ P.H @ z + P.g @ z
+            def cost(z, P=P):
+                return 0.5 * z @ P.H @ z + P.g @ z
+
             scale = max(1.0, abs(cost(x_ref)))
             assert abs(cost(x) - cost(x_ref)) <= 1e-6 * scale, (cost(x), cost(x_ref))
             assert np.abs(P.A @ x - P.b).max() < 1e-5
@@ -156,7 +158,7 @@ def test_s1_close_to_s3_with_weight_ratios_1e3():
     s1c = legato.make_controller("hyq", stack="S1")
     rng = np.random.default_rng(9)
     d_tau, d_omega = [], []
-    for trial in range(30):
+    for _ in range(30):
         stance = rng.random(4) < 0.8
         if stance.sum() < 2:
             stance[:2] = True
@@ -251,36 +253,69 @@ def test_postural_feedback_reduces_the_error():
 
 
 def test_impedance_gain_mode_reads_gains_as_stiffness():
+    """Eq. A3 on each leg: the postural reference is M_ll^-1 tau_r, the leg's own inertia block;
+    one leg in impedance mode leaves the others' acceleration gains alone."""
     ctrl = legato.make_controller("hyq", stack="S1")
     post = ctrl.tasks.posture
-    post.gain_mode = legato.PosturalGainMode.IMPEDANCE
+    model = ctrl.model
     q = ctrl.profile.nominal_posture.copy()
-    q[2] += 0.1
-    ctrl.model.update(IDENTITY, np.zeros(3), q, np.zeros(12))
-    post.update(ctrl.model, ctrl.contacts)
-    Minv = np.linalg.inv(ctrl.model.mass_matrix)[6:, 6:]
+    q[[1, 2, 7]] += [0.05, 0.1, -0.08]
+    model.update(IDENTITY, np.zeros(3), q, np.zeros(12))
     tau_r = post.kp * (ctrl.profile.nominal_posture - q)
-    np.testing.assert_allclose(post.b, Minv @ tau_r, rtol=1e-9, atol=1e-9)
+    post.gain_mode = legato.PosturalGainMode.IMPEDANCE
+    post.update(model, ctrl.contacts)
+    expected = np.zeros(12)
+    M = model.mass_matrix
+    for foot in range(4):
+        leg = model.leg_joints(foot)
+        block = M[np.ix_([6 + j for j in leg], [6 + j for j in leg])]
+        expected[leg] = np.linalg.solve(block, tau_r[leg])
+        np.testing.assert_allclose(legato.leg_impedance_acceleration(model, foot, tau_r[leg]), expected[leg], rtol=1e-12)
+    np.testing.assert_allclose(post.b, expected, rtol=1e-9, atol=1e-9)
+    # One leg only: the others read their gains as accelerations (Eq. 9).
+    post.gain_mode = legato.PosturalGainMode.ACCELERATION
+    post.set_leg_gain_mode(0, legato.PosturalGainMode.IMPEDANCE)
+    assert post.gain_mode == legato.PosturalGainMode.MIXED
+    post.update(model, ctrl.contacts)
+    lf = model.leg_joints(0)
+    others = [j for j in range(12) if j not in lf]
+    np.testing.assert_allclose(post.b[lf], expected[lf], rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(post.b[others], tau_r[others], rtol=1e-12, atol=1e-12)
+    with pytest.raises(legato.InvalidParameterError, match="not Mixed"):
+        post.set_leg_gain_mode(1, legato.PosturalGainMode.MIXED)
 
 
 def test_failed_qp_keeps_last_good_torques():
     ctrl = legato.make_controller("hyq", stack="S1")
-    stand(ctrl)
-    good = ctrl.wbc.torques.copy()
-    # Infeasible: a user equality asks one force component to be 100 N and 200 N at once.
     layout = legato.VariableLayout.of(ctrl.model)
-    bad = legato.LinearConstraint(layout, legato.Constraint.Type.EQUALITY, 2, "contradiction")
+    # A user equality on LF's normal force, given twice: consistent (200 N and 200 N), then
+    # contradictory (100 N and 200 N: infeasible).
+    pin_fz = legato.LinearConstraint(layout, legato.Constraint.Type.EQUALITY, 2, "pin_fz")
     C = np.zeros((2, layout.nx))
     C[:, 20] = 1.0
-    bad.set(C, np.array([100.0, 200.0]), np.array([100.0, 200.0]))
-    t = ctrl.tasks
-    stack = legato.s1(t) << bad
+    pin_fz.set(C, np.array([200.0, 200.0]), np.array([200.0, 200.0]))
+    stack = legato.s1(ctrl.tasks) << pin_fz
     wbc = legato.WholeBodyController(ctrl.model, ctrl.contacts, stack)
+    # A controller with no good tick yet answers zero torques.
+    fresh = legato.WholeBodyController(ctrl.model, ctrl.contacts, stack)
+    pin_fz.set(C, np.array([100.0, 200.0]), np.array([100.0, 200.0]))
+    ctrl.model.update(IDENTITY, np.zeros(3), ctrl.profile.nominal_posture, np.zeros(12))
+    assert fresh.compute() == TickStatus.FAILED
+    np.testing.assert_array_equal(fresh.torques, np.zeros(12))
+    # A good tick...
+    pin_fz.set(C, np.array([200.0, 200.0]), np.array([200.0, 200.0]))
+    assert wbc.compute() == TickStatus.OK
+    assert wbc.contact_forces[2] == pytest.approx(200.0, abs=1e-6)
+    good_tau, good_x = wbc.torques.copy(), wbc.solution.copy()
+    assert np.abs(good_tau).max() > 1.0
+    # ... then, at another state, an infeasible one: the output is the good tick's, exactly.
+    pin_fz.set(C, np.array([100.0, 200.0]), np.array([100.0, 200.0]))
+    q = ctrl.profile.nominal_posture + 0.05
+    ctrl.model.update(IDENTITY, np.array([0.1, 0.0, 0.0]), q, np.full(12, 0.3))
     assert wbc.compute() == TickStatus.FAILED
     assert wbc.level_result(0).status != QpStatus.SOLVED
-    np.testing.assert_array_equal(wbc.torques, np.zeros(12))  # no good tick yet: zero torques
-    assert np.all(np.isfinite(wbc.torques))
-    assert np.all(np.isfinite(good))
+    np.testing.assert_array_equal(wbc.torques, good_tau)
+    np.testing.assert_array_equal(wbc.solution, good_x)
 
 
 def test_active_set_backend_agrees_with_proxqp():

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "legato/whole_body_controller.hpp"
+#include "../examples/hyq.hpp"
 
 namespace {
 
@@ -20,15 +20,12 @@ double percentile(std::vector<double> v, double p) {
 
 void run(const char* urdf, int n, bool s3, const char* backend) {
   using namespace legato;
-  auto model = RobotModel::from_urdf_file(urdf, {"lf_foot", "rf_foot", "lh_foot", "rh_foot"});
-  auto contacts = std::make_shared<ContactSet>(model->n_feet());
-  StandardTasks tasks(*model);
-  Vector q0(12);
-  q0 << -0.2, 0.75, -1.5, -0.2, -0.75, 1.5, -0.2, 0.75, -1.5, -0.2, -0.75, 1.5;
-  tasks.posture->set_reference(q0, Vector::Zero(12));
   HqpSettings settings;
   settings.backend = backend;
-  WholeBodyController wbc(model, contacts, s3 ? tasks.s3() : tasks.s1(), settings);
+  examples::HyqWbc hyq(urdf, s3 ? StackKind::S3 : StackKind::S1, settings);
+  auto& wbc = hyq.wbc;
+  auto& contacts = hyq.contacts;
+  const Vector& q0 = hyq.q0;
   std::mt19937 rng(0);
   std::normal_distribution<double> N(0.0, 1.0);
   std::vector<double> total, mod, build, solve;
@@ -48,12 +45,12 @@ void run(const char* urdf, int n, bool s3, const char* backend) {
       q[j] = q0[j] + 0.05 * N(rng);
       v[j] = 0.3 * N(rng);
     }
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = Clock::now();
     ok += wbc.update(quat, omega, q, v) == TickStatus::Ok;
-    const auto t1 = std::chrono::steady_clock::now();
+    const auto t1 = Clock::now();
     if (i < 50) continue;  // warm-up
     const auto& t = wbc.timings();
-    total.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    total.push_back(us_between(t0, t1));
     mod.push_back(t.model_update_us);
     build.push_back(t.tasks_us + t.qp_build_us);
     solve.push_back(t.qp_solve_us);
@@ -68,19 +65,13 @@ void run(const char* urdf, int n, bool s3, const char* backend) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: legato_bench_tick HYQ_URDF [n_states] [S1|S3|both] [backend]\n");
-    return 2;
-  }
-  const int n = argc > 2 ? std::atoi(argv[2]) : 3000;
-  const char* which = argc > 3 ? argv[3] : "both";
-  const char* backend = argc > 4 ? argv[4] : "activeset";
-  try {
-    if (std::strcmp(which, "S3") != 0) run(argv[1], n, false, backend);
-    if (std::strcmp(which, "S1") != 0) run(argv[1], n, true, backend);
-  } catch (const legato::Error& e) {
-    std::fprintf(stderr, "legato error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  return legato::examples::run_main(argc, argv, "legato_bench_tick HYQ_URDF [n_states] [S1|S3|both] [backend]",
+                                    [](int n_args, char** args) {
+    const int n = n_args > 2 ? std::atoi(args[2]) : 3000;
+    const char* which = n_args > 3 ? args[3] : "both";
+    const char* backend = n_args > 4 ? args[4] : "activeset";
+    if (std::strcmp(which, "S3") != 0) run(args[1], n, false, backend);
+    if (std::strcmp(which, "S1") != 0) run(args[1], n, true, backend);
+    return 0;
+  });
 }

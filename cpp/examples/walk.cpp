@@ -10,19 +10,14 @@
 #include <random>
 #include <vector>
 
-#include "legato/locomotion.hpp"
+#include "hyq.hpp"
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: legato_walk HYQ_URDF\n");
-    return 2;
-  }
   using namespace legato;
-  try {
-    auto model = RobotModel::from_urdf_file(argv[1], {"lf_foot", "rf_foot", "lh_foot", "rh_foot"});
+  return examples::run_main(argc, argv, "legato_walk HYQ_URDF", [](int, char** args) {
+    auto model = examples::load_hyq(args[1]);
     LocomotionParameters p;  // Table 2 and Sec. 5 defaults; a profile would set these
-    p.nominal_posture = Vector(12);
-    p.nominal_posture << -0.2, 0.75, -1.5, -0.2, -0.75, 1.5, -0.2, 0.75, -1.5, -0.2, -0.75, 1.5;
+    p.nominal_posture = examples::hyq_nominal_posture(*model);
     p.stance_kd = 40.0;
     LocomotionController loco(model, p, {Gait::trot(0.8, 0.65), Gait::crawl(1.6, 0.8)}, "S1");
 
@@ -55,9 +50,9 @@ int main(int argc, char** argv) {
       }
       if (i == 9000) loco.stand_down();
       read_sensors();
-      const auto t0 = std::chrono::steady_clock::now();
+      const auto t0 = Clock::now();
       const Vector& out = loco.update(quat, gyro, q, dq, tau);  // write_torques(out)
-      const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+      const double us = us_since(t0);
       (void)out;
       if (loco.mode() == LocomotionMode::Walking) walking_us.push_back(us);
       if (loco.mode() != last) {
@@ -72,8 +67,5 @@ int main(int argc, char** argv) {
     const bool ok = last == LocomotionMode::Down && loco.touchdowns() > 10 && walking_us.size() > 5000;
     std::printf(ok ? "walk: OK\n" : "walk: FAILED\n");
     return ok ? 0 : 1;
-  } catch (const Error& e) {
-    std::fprintf(stderr, "legato error: %s\n", e.what());
-    return 1;
-  }
+  });
 }

@@ -11,8 +11,7 @@
 #include <execinfo.h>
 #include <unistd.h>
 
-#include "legato/locomotion.hpp"
-#include "legato/whole_body_controller.hpp"
+#include "../examples/hyq.hpp"
 
 extern "C" {
 void* __libc_malloc(size_t);
@@ -107,15 +106,13 @@ void arm(bool on) {
 
 int run(const char* urdf, bool use_s3) {
   using namespace legato;
-  auto model = RobotModel::from_urdf_file(urdf, {"lf_foot", "rf_foot", "lh_foot", "rh_foot"});
-  auto contacts = std::make_shared<ContactSet>(model->n_feet());
-  StandardTasks tasks(*model);
-  Vector q0(12);
-  q0 << -0.2, 0.75, -1.5, -0.2, -0.75, 1.5, -0.2, 0.75, -1.5, -0.2, -0.75, 1.5;
-  tasks.posture->set_reference(q0, Vector::Zero(12));
   HqpSettings settings;
   if (std::getenv("LEGATO_BACKEND")) settings.backend = std::getenv("LEGATO_BACKEND");
-  WholeBodyController wbc(model, contacts, use_s3 ? tasks.s3() : tasks.s1(), settings);
+  examples::HyqWbc hyq(urdf, use_s3 ? StackKind::S3 : StackKind::S1, settings);
+  auto& wbc = hyq.wbc;
+  auto& contacts = hyq.contacts;
+  auto& tasks = hyq.tasks;
+  const Vector& q0 = hyq.q0;
   for (int k = 0; k < wbc.hqp().n_levels(); ++k) {
     const auto& p = wbc.hqp().problem(k);
     wbc.hqp().set_backend(k, std::make_unique<CountingBackend>(
@@ -183,10 +180,9 @@ int run(const char* urdf, bool use_s3) {
 /// the last output, so swings end by the touch-down timeout as well as by contact.
 int run_locomotion(const char* urdf, const char* stack) {
   using namespace legato;
-  auto model = RobotModel::from_urdf_file(urdf, {"lf_foot", "rf_foot", "lh_foot", "rh_foot"});
+  auto model = examples::load_hyq(urdf);
   LocomotionParameters p;
-  p.nominal_posture = Vector(12);
-  p.nominal_posture << -0.2, 0.75, -1.5, -0.2, -0.75, 1.5, -0.2, 0.75, -1.5, -0.2, -0.75, 1.5;
+  p.nominal_posture = examples::hyq_nominal_posture(*model);
   p.stand_up_time = 0.3;
   p.stand_down_time = 0.3;
   std::vector<Gait> gaits = {Gait::trot(0.8, 0.65), Gait::crawl(1.6, 0.8)};

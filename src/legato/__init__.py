@@ -1,23 +1,111 @@
 """Legato: whole-body locomotion for quadruped robots (Raiola et al., 2020).
 
-The C++ core (``legato._core``) holds the model, tasks, constraints and the QP cascade; this
-package adds robot profiles, the stack notation (``/``, ``+``, ``*``, ``<<``), the locomotion
-controller's factory (:func:`make_locomotion`) and the MuJoCo simulation (:mod:`legato.sim`).
+The C++ core (``legato._core``) holds the model, tasks, constraints, the stacks S1 and S3 and
+their notation, the QP cascade, the walking pattern generator and the locomotion controller;
+this package adds robot profiles, the factories :func:`make_controller` and
+:func:`make_locomotion`, and (with the ``sim`` extra) the MuJoCo simulation (:mod:`legato.sim`),
+the evaluation (:mod:`legato.eval`) and the scenarios (:mod:`legato.scenarios`).
 """
-from legato._core import (  # noqa: F401
-    ContactSet, ContactTask, Constraint, DynamicsConstraint, ForceBoundsConstraint,
-    FrictionConeConstraint, HqpSettings, JointAccelerationBounds, Level, LinearConstraint,
-    LinearTask, OrientationFrame, OrientationTask, PosturalGainMode, PosturalTask, QpSettings,
-    QpStatus, RobotModel, Stack, Task, Term, TickStatus, TorqueLimitsConstraint, VariableLayout,
-    WholeBodyController, available_qp_backends, orientation_error_world, solve_qp,
-    FootholdPlan, Gait, GaitScheduler, LegPhase, LocomotionCommand, LocomotionController,
-    LocomotionMode, LocomotionParameters, estimate_base_height, estimate_contact_force,
-    plan_foothold, swing_frame_rotation, swing_trajectory,
-)
-from legato import stack  # noqa: F401  (installs the composition operators)
-from legato.controller import Controller, StandardTasks, make_controller, s1, s3  # noqa: F401
-from legato.errors import *  # noqa: F401,F403
-from legato.locomotion import command, make_locomotion  # noqa: F401
-from legato.robots import available_robots, load_profile, load_robot  # noqa: F401
 
-__version__ = "0.3.0"
+from legato._core import (
+    NO_BOUND,
+    Constraint,
+    ContactParameters,
+    ContactSet,
+    ContactTask,
+    DimensionError,
+    DynamicsConstraint,
+    FootholdPlan,
+    ForceBoundsConstraint,
+    FrictionConeConstraint,
+    Gait,
+    GaitScheduler,
+    HqpSettings,
+    InvalidParameterError,
+    JointAccelerationBounds,
+    LegatoError,
+    LegPhase,
+    Level,
+    LevelResult,
+    LinearConstraint,
+    LinearTask,
+    LocomotionCommand,
+    LocomotionController,
+    LocomotionMode,
+    LocomotionParameters,
+    LocomotionTimings,
+    ModelError,
+    NonFiniteError,
+    OrientationFrame,
+    OrientationTask,
+    ParametersView,
+    PosturalGainMode,
+    PosturalTask,
+    QpProblem,
+    QpSettings,
+    QpStatus,
+    RobotModel,
+    S1Weights,
+    Stack,
+    StackError,
+    StackKind,
+    StandardTasks,
+    Task,
+    Term,
+    TickStatus,
+    TickTimings,
+    TorqueLimitsConstraint,
+    UnknownNameError,
+    VariableLayout,
+    WholeBodyController,
+    available_qp_backends,
+    configure_tasks,
+    estimate_base_height,
+    estimate_contact_force,
+    leg_impedance_acceleration,
+    orientation_error_world,
+    parse_stack_kind,
+    plan_foothold,
+    quaternion_from_rpy,
+    rotation_from_rpy,
+    solve_qp,
+    swing_frame_rotation,
+    swing_trajectory,
+    with_changes,
+)
+from legato._core import __version__ as _core_version
+from legato.locomotion import command, make_locomotion
+from legato.robots import RobotProfile, available_robots, load_profile, load_robot
+from legato.wbc import Controller, make_controller, s1, s3
+
+__version__ = _core_version  # one version number: CMakeLists.txt's project(VERSION)
+
+__all__ = [
+    # the C++ core
+    "NO_BOUND", "Constraint", "ContactParameters", "ContactSet", "ContactTask", "DynamicsConstraint",
+    "FootholdPlan", "ForceBoundsConstraint", "FrictionConeConstraint", "Gait", "GaitScheduler", "HqpSettings",
+    "JointAccelerationBounds", "LegPhase", "Level", "LevelResult", "LinearConstraint", "LinearTask",
+    "LocomotionCommand", "LocomotionController", "LocomotionMode", "LocomotionParameters", "LocomotionTimings",
+    "OrientationFrame", "OrientationTask", "ParametersView", "PosturalGainMode", "PosturalTask", "QpProblem", "QpSettings",
+    "QpStatus", "RobotModel", "S1Weights", "Stack", "StackKind", "StandardTasks", "Task", "Term", "TickStatus",
+    "TickTimings", "TorqueLimitsConstraint", "VariableLayout", "WholeBodyController", "available_qp_backends",
+    "configure_tasks", "with_changes", "estimate_base_height", "estimate_contact_force", "leg_impedance_acceleration",
+    "orientation_error_world", "parse_stack_kind", "plan_foothold", "quaternion_from_rpy", "rotation_from_rpy", "solve_qp",
+    "swing_frame_rotation", "swing_trajectory",
+    # errors
+    "LegatoError", "DimensionError", "NonFiniteError", "InvalidParameterError", "UnknownNameError", "ModelError",
+    "StackError",
+    # Python
+    "Controller", "make_controller", "s1", "s3", "command", "make_locomotion", "RobotProfile",
+    "available_robots", "load_profile", "load_robot", "cmake_prefix_path", "__version__",
+]
+
+
+def cmake_prefix_path() -> str:
+    """The CMAKE_PREFIX_PATH for a C++ program using this installation's legato::legato_core:
+    the wheel's own prefix and the one of Pinocchio's wheels (cmeel), separated by ';'."""
+    from pathlib import Path
+
+    from legato.robots import cmeel_prefix
+
+    return f"{Path(__file__).parent};{cmeel_prefix()}"

@@ -6,6 +6,7 @@ generator and whole-body controller, one C++ call per tick.
     >>> loco.stand_up(); loco.start_walking()
     >>> tau = loco.update(quat_xyzw, gyro, q, dq, tau_measured)   # every 1 ms
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -16,13 +17,20 @@ from legato._core import (
     LocomotionCommand,
     LocomotionController,
     LocomotionParameters,
+    S1Weights,
+    parse_stack_kind,
+    with_changes,
 )
-from legato.errors import InvalidParameterError, UnknownNameError
+from legato.errors import InvalidParameterError
 from legato.robots import RobotProfile, load_robot
 
 __all__ = ["make_locomotion", "profile_gaits", "locomotion_parameters", "command"]
 
 _GAIT_FACTORIES = {"trot": Gait.trot, "crawl": Gait.crawl}
+#: [locomotion] keys of a profile that are LocomotionParameters fields.
+_PROFILE_LOCOMOTION_KEYS = ("contact_threshold", "step_height", "clik_gain", "nominal_height", "stand_up_time",
+                            "stand_down_time", "reach_depth", "touchdown_timeout_phase", "load_time",
+                            "haptic_enable_phase", "yaw_tracking_window")
 
 
 def profile_gaits(profile: RobotProfile) -> list[Gait]:
@@ -54,9 +62,7 @@ def locomotion_parameters(profile: RobotProfile, **overrides) -> LocomotionParam
     """LocomotionParameters from a profile's [locomotion] and [gains] sections, then `overrides`."""
     p = LocomotionParameters()
     loco = profile.locomotion
-    for key in ("contact_threshold", "step_height", "clik_gain", "nominal_height", "stand_up_time",
-                "stand_down_time", "reach_depth", "touchdown_timeout_phase", "load_time",
-                "haptic_enable_phase", "yaw_tracking_window"):
+    for key in _PROFILE_LOCOMOTION_KEYS:
         if key in loco:
             setattr(p, key, float(loco[key]))
     if "reach_depth" not in loco:
@@ -73,24 +79,19 @@ def locomotion_parameters(profile: RobotProfile, **overrides) -> LocomotionParam
     p.nominal_posture = np.asarray(profile.nominal_posture, dtype=float)
     if profile.rest_posture is not None:
         p.rest_posture = np.asarray(profile.rest_posture, dtype=float)
-    for key, value in overrides.items():
-        if not hasattr(p, key):
-            raise UnknownNameError(f"unknown locomotion parameter {key!r}")
-        setattr(p, key, value)
-    return p
+    return with_changes(p, **overrides) if overrides else p
 
 
 def make_locomotion(robot: str | RobotProfile = "hyq", stack: str = "S1", backend: str = "activeset",
                     s1_weights=(1e6, 1e3), **overrides) -> LocomotionController:
     """A LocomotionController for a robot profile ("hyq", "anymal_c" or a profile path)."""
+    kind = parse_stack_kind(str(stack))
     model, profile = load_robot(robot)
-    key = str(stack).upper()
-    if key not in ("S1", "S3"):
-        raise UnknownNameError(f"stack must be 'S1' or 'S3', got {stack!r}")
     settings = HqpSettings()
     settings.backend = backend
+    weights = s1_weights if isinstance(s1_weights, S1Weights) else S1Weights(*[float(w) for w in s1_weights])
     ctrl = LocomotionController(model, locomotion_parameters(profile, **overrides), profile_gaits(profile),
-                                key, settings, profile.friction, float(s1_weights[0]), float(s1_weights[1]))
+                                kind.name, settings, profile.friction, weights)
     ctrl.profile = profile  # type: ignore[attr-defined]
     return ctrl
 

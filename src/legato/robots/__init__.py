@@ -8,29 +8,35 @@ from __future__ import annotations
 
 import dataclasses
 import sys
-import tomllib
 from pathlib import Path
 
 import numpy as np
+import tomllib
 
 from legato._core import RobotModel
 from legato.errors import ModelError, UnknownNameError
 
 _HERE = Path(__file__).parent
 
-__all__ = ["RobotProfile", "available_robots", "load_profile", "load_robot", "robots_dir"]
+__all__ = ["RobotProfile", "available_robots", "load_profile", "load_robot", "robots_dir", "cmeel_prefix"]
 
 
-def robots_dir() -> Path:
-    """Folder of example-robot-data's robots (inside site-packages/cmeel.prefix)."""
+def cmeel_prefix() -> Path:
+    """site-packages/cmeel.prefix: where the PyPI wheels of Pinocchio, example-robot-data and
+    the QP solvers keep their C++ side and data."""
     for entry in sys.path:
-        candidate = Path(entry) / "cmeel.prefix" / "share" / "example-robot-data" / "robots"
-        if candidate.is_dir():
+        candidate = Path(entry) / "cmeel.prefix"
+        if (candidate / "share" / "example-robot-data").is_dir():
             return candidate
     raise ModelError(
         "example-robot-data's robots were not found on sys.path; install them with "
         "`pip install example-robot-data`"
     )
+
+
+def robots_dir() -> Path:
+    """Folder of example-robot-data's robots (inside site-packages/cmeel.prefix)."""
+    return cmeel_prefix() / "share" / "example-robot-data" / "robots"
 
 
 @dataclasses.dataclass(frozen=True)

@@ -14,9 +14,8 @@ from __future__ import annotations
 import dataclasses
 import math
 
-import numpy as np
-
 import mujoco
+import numpy as np
 
 from legato.errors import InvalidParameterError, UnknownNameError
 
@@ -61,7 +60,7 @@ class Terrain:
         self.params = merged
 
     @classmethod
-    def from_dict(cls, d: dict | str | None) -> "Terrain":
+    def from_dict(cls, d: dict | str | None) -> Terrain:
         if d is None:
             return cls()
         if isinstance(d, str):

@@ -7,9 +7,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
-
 import mujoco
+import numpy as np
 
 __all__ = ["VideoRecorder"]
 
@@ -26,7 +25,7 @@ class VideoRecorder:
         self.renderer = mujoco.Renderer(sim.model, height, width)
         self.camera = mujoco.MjvCamera()
         self.camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-        self.camera.trackbodyid = sim.sim.root_body
+        self.camera.trackbodyid = sim.plant.root_body
         self.camera.distance = 2.8
         self.camera.elevation = -18.0
         self.camera.azimuth = 125.0

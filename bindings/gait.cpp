@@ -1,0 +1,78 @@
+// gait/ (Sec. 3) and estimation/ (Sec. 2.4): the walking pattern generator's pieces as values
+// and pure functions, each checkable against the paper's equations.
+#include "common.hpp"
+
+namespace legato::py {
+
+void bind_gait(nb::module_& m) {
+  nb::class_<Gait>(m, "Gait")
+      .def(nb::init<>())
+      .def("__init__", [](Gait* g, const std::string& name, double T, double df, const std::vector<double>& ph) {
+             new (g) Gait();
+             g->name = name; g->cycle_time = T; g->duty_factor = df; g->liftoff_phase = ph;
+           }, "name"_a, "cycle_time"_a, "duty_factor"_a, "liftoff_phase"_a)
+      .def_rw("name", &Gait::name)
+      .def_rw("cycle_time", &Gait::cycle_time)
+      .def_rw("duty_factor", &Gait::duty_factor)
+      .def_rw("liftoff_phase", &Gait::liftoff_phase)
+      .def_prop_ro("swing_time", &Gait::swing_time)
+      .def_prop_ro("stance_time", &Gait::stance_time)
+      .def_prop_ro("swing_frequency", &Gait::swing_frequency)
+      .def("validate", &Gait::validate, "n_legs"_a)
+      .def_static("trot", &Gait::trot, "cycle_time"_a = 0.9, "duty_factor"_a = 0.55)
+      .def_static("crawl", &Gait::crawl, "cycle_time"_a = 2.4, "duty_factor"_a = 0.8)
+      .def("__repr__", [](const Gait& g) {
+        return "Gait(name='" + g.name + "', cycle_time=" + std::to_string(g.cycle_time) +
+               ", duty_factor=" + std::to_string(g.duty_factor) + ", liftoff_phase=" +
+               format_vector(Eigen::Map<const Vector>(g.liftoff_phase.data(), g.liftoff_phase.size())) + ")";
+      });
+  nb::class_<GaitScheduler>(m, "GaitScheduler")
+      .def(nb::init<int, const Gait&>(), "n_legs"_a, "gait"_a)
+      .def("start", &GaitScheduler::start)
+      .def("stop", &GaitScheduler::stop)
+      .def_prop_ro("running", &GaitScheduler::running)
+      .def("step", [](GaitScheduler& s, double dt) {
+             Eigen::VectorXi t = Eigen::VectorXi::Zero(static_cast<int>(s.gait().liftoff_phase.size()));
+             s.step(dt, t);
+             return t;
+           }, "dt"_a, "Advances the clock; returns 1 for each leg whose lift-off phase was crossed.")
+      .def("set_gait", &GaitScheduler::set_gait, "gait"_a)
+      .def("set_timing", &GaitScheduler::set_timing, "cycle_time"_a, "duty_factor"_a)
+      .def_prop_ro("gait", &GaitScheduler::gait, nb::rv_policy::copy)
+      .def_prop_ro("gait_change_pending", &GaitScheduler::gait_change_pending)
+      .def_prop_ro("phase", &GaitScheduler::phase)
+      .def_prop_ro("cycles", &GaitScheduler::cycles);
+  nb::enum_<LegPhase>(m, "LegPhase").value("STANCE", LegPhase::Stance).value("SWING", LegPhase::Swing);
+  nb::class_<FootholdPlan>(m, "FootholdPlan")
+      .def_ro("linear", &FootholdPlan::linear)
+      .def_ro("angular", &FootholdPlan::angular)
+      .def_ro("offset", &FootholdPlan::offset)
+      .def_ro("delta", &FootholdPlan::delta)
+      .def_ro("length", &FootholdPlan::length)
+      .def_ro("heading", &FootholdPlan::heading)
+      .def("__repr__", [](const FootholdPlan& p) {
+             return "FootholdPlan(delta=" + format_vector(p.delta) + ", length=" + std::to_string(p.length) +
+                    ", heading=" + std::to_string(p.heading) + ")";
+           });
+  m.def("plan_foothold", &plan_foothold, "velocity"_a, "yaw_rate"_a, "swing_frequency"_a, "hip"_a,
+        "virtual_foothold"_a, "foot"_a, "Eq. 19 to 25, in the horizontal frame H.");
+  m.def("swing_trajectory", [](double s, double L, double H, double f, double depth) {
+          Eigen::Vector3d x, v;
+          swing_trajectory(s, L, H, f, depth, x, v);
+          return std::make_pair(x, v);
+        }, "s"_a, "step_length"_a, "step_height"_a, "swing_frequency"_a, "reach_depth"_a = 0.0,
+        "Eq. 26 and 29 in the swing frame: (position, velocity) at swing phase s = f_sw t.");
+  m.def("swing_frame_rotation", &swing_frame_rotation, "heading_world"_a, "terrain_roll"_a = 0.0,
+        "terrain_pitch"_a = 0.0);
+
+  // estimation/
+  m.def("estimate_contact_force",
+        nb::overload_cast<const RobotModel&, int, const RefV&>(&estimate_contact_force),
+        "model"_a, "foot"_a, "tau_joints"_a, "Eq. 18 on the model's current update: the foot's contact force in W [N].");
+  m.def("estimate_contact_force",
+        nb::overload_cast<const RobotModel&, int, const RefV&, const RefV&>(&estimate_contact_force),
+        "model"_a, "foot"_a, "tau_joints"_a, "qdd"_a, "Eq. 18 with the inertial term (M qdd)_leg.");
+  m.def("estimate_base_height", &estimate_base_height, "model"_a, "stance"_a, "Eq. 16, 17 [m].");
+}
+
+}  // namespace legato::py

@@ -1,0 +1,35 @@
+// The commands as the tick uses them: the twist within acceleration limits and the legs' reach,
+// the orientation offsets and the height within rate limits.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "legato/controller/parameters.hpp"
+
+namespace legato {
+
+class CommandShaper {
+ public:
+  /// The twist in use follows `target` (H: vx, vy [m/s], yaw rate [rad/s]) within the
+  /// acceleration limits, after scaling it down so that a stance foot travels at most
+  /// max_stride during a stance of stance_time [s] (a crawl at a trot's speed otherwise
+  /// overreaches and falls); hip_radius [m] converts the yaw rate into foot travel.
+  void shape_twist(const Eigen::Vector3d& target, double stance_time, double hip_radius,
+                   const LocomotionParameters& p);
+  /// Roll, pitch and yaw offsets within orientation_rate.
+  void shape_orientation(const Eigen::Vector3d& target_rpy, const LocomotionParameters& p);
+  /// The base height reference within height_rate.
+  void shape_height(double target, const LocomotionParameters& p);
+  void set_height(double height) { height_ = height; }
+
+  const Eigen::Vector3d& twist() const { return twist_; }
+  const Eigen::Vector3d& rpy_offset() const { return rpy_offset_; }
+  double height() const { return height_; }
+
+ private:
+  Eigen::Vector3d twist_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rpy_offset_ = Eigen::Vector3d::Zero();
+  double height_ = 0.0;
+};
+
+}  // namespace legato

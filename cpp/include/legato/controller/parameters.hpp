@@ -1,0 +1,109 @@
+// The locomotion controller's parameters (Table 2, Sec. 4 and 5; robot profiles override them)
+// and its commands. Every number the tick uses is here, with its unit and its reason.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "legato/core/types.hpp"
+
+namespace legato {
+
+struct StandardTasks;
+
+struct LocomotionParameters {
+  double dt = 0.001;                 ///< control period [s] (1 kHz, Sec. 4.4)
+  double contact_threshold = 50.0;   ///< haptic touch-down, normal force [N] (Sec. 4.3)
+  double haptic_enable_phase = 0.5;  ///< contact detection off before this swing phase (Sec. 4.3)
+  double step_height = 0.1;          ///< H_s [m] (Table 2)
+  double clik_gain = 10.0;           ///< P [1/s] (Table 2)
+  double reach_depth = 0.1;          ///< reaching below the lift-off height [m] (Sec. 3.3)
+  /// Swing phases past the planned swing (s = 1) after which a swing with no detected contact
+  /// is ended anyway: the leg goes to stance and `late_touchdowns` counts it. So a missed
+  /// touch-down delays the gait by at most this much of a swing, never forever.
+  double touchdown_timeout_phase = 1.0;
+  double load_time = 0.03;           ///< normal force limit ramp after touch-down [s] (Sec. 4.2)
+  double stand_up_time = 2.0;        ///< [s]
+  double stand_down_time = 2.0;      ///< [s]
+  double nominal_height = 0.55;      ///< default base height command [m]
+  double yaw_tracking_window = 0.3;  ///< the yaw reference stays this close to the measured [rad]
+  double orientation_kp = 1000.0, orientation_kd = 100.0;  ///< trunk task gains (Sec. 5)
+  double joint_acceleration_limit = 500.0;  ///< q̈ bound [rad/s^2] (Table 2)
+  double height_rate = 0.1;          ///< height command rate limit [m/s]
+  /// Rate limit of the height estimate used by Eq. 32 [m/s]: the mean over the stance feet
+  /// jumps at each support exchange on uneven ground.
+  double height_estimate_rate = 0.2;
+  double max_height_correction = 0.1;  ///< |Eq. 32's error| is clamped to this [m]
+  double linear_acceleration_limit = 0.5;  ///< on the commanded vx, vy [m/s^2]
+  /// Longest travel of a stance foot relative to the base [m]: the commanded twist is scaled
+  /// down to (|v| + |yaw rate| r_hip) T_stance <= max_stride.
+  double max_stride = 0.35;
+  double yaw_acceleration_limit = 1.0;     ///< on the commanded yaw rate [rad/s^2]
+  double orientation_rate = 0.5;     ///< roll, pitch, yaw offset command rate limit [rad/s]
+  /// Commanded roll and pitch offsets are refused beyond this [rad]: the trunk task's
+  /// linearization and the legs' reach were measured up to 0.15 rad (README envelope).
+  double max_command_tilt = 0.6;
+  double max_step_height = 0.5;      ///< commanded step heights are refused beyond this [m]
+  /// Swing gains as joint impedances [N m/rad, N m s/rad]: pre-multiplied by the inverse of the
+  /// leg's inertia block (Sec. 4.1, 5, Appendix A). False: acceleration gains as in Eq. 9.
+  bool swing_impedance = true;
+  /// A lift-off waits while it would leave fewer legs than this in stance (a late touch-down
+  /// then delays the next swings instead of dropping the robot).
+  int min_stance_legs = 2;
+  /// A triggered leg lifts off once it has stood this fraction of its stance time (Fig. 5's
+  /// "step cycle completed", loosened so that a late touch-down delays the next swing by at most
+  /// half a stance).
+  double liftoff_min_stance_fraction = 0.5;
+  /// Eq. 18 with the inertial term (footnote 12), from filtered encoder and gyro differences.
+  bool contact_estimator_acceleration = true;
+  double acceleration_filter_time = 0.01;  ///< its low-pass time constant [s]
+  /// The URDF's effort limits as a hard constraint of every level. Off by default: with the
+  /// dynamics, friction and force bounds also hard, the QP becomes infeasible at some support
+  /// exchanges (measured: HyQ's trot then falls); the output is clipped to the limits instead,
+  /// and `saturated_ticks` counts it.
+  bool torque_limits = false;
+  /// At touch-down, the landing leg's reference inherits the stance legs' mean horizontal
+  /// tracking error (the base's lag), so a support exchange does not reset it.
+  bool carry_stance_lag = true;
+  double max_stance_lag = 0.1;  ///< the carried lag is clamped to this length [m]
+  /// Virtual footholds (Fig. 6) centred on the nominal posture's centre of mass.
+  bool center_footholds_on_com = true;
+  /// Low-pass time constant of the swing frame's heading rate (Eq. 28) [s]: the heading is
+  /// re-planned every tick and its raw difference is noisy.
+  double heading_rate_filter_time = 0.02;
+  double stance_kp = 500.0, stance_kd = 20.0;       ///< postural gains in stance (Sec. 5)
+  double swing_kp = 300.0;                          ///< postural Kp in swing
+  Eigen::Vector3d swing_kd = Eigen::Vector3d(8.0, 12.0, 5.0);  ///< per leg joint (HAA, HFE, KFE)
+  Vector nominal_posture;            ///< [rad], n; empty: the model's zero posture
+  Vector rest_posture;               ///< stand-down target [rad], n; empty: the start posture
+  Eigen::Vector3d terrain_rpy = Eigen::Vector3d::Zero();  ///< roll, pitch (of S); yaw unused
+  /// Terrain inclination estimate (Sec. 4.6): a plane through the feet's last stance positions,
+  /// fitted whenever three or more feet are in stance, low-passed; it feeds the orientation
+  /// reference (base parallel to the ground) and the swing frame's roll and pitch. Blind: feet only.
+  bool terrain_estimation = false;
+  double terrain_filter_time = 0.3;       ///< [s]
+  double terrain_max_inclination = 0.35;  ///< [rad], the estimate is clamped to this
+
+  /// Throws InvalidParameterError naming the field, its domain and the value, for a model of
+  /// n joints and n_feet feet.
+  void validate(int n_joints, int n_feet) const;
+  /// A checked copy with the defaults filled in (an empty nominal posture: the zero posture).
+  LocomotionParameters prepared(int n_joints, int n_feet) const;
+};
+
+/// The standard tasks' gains and references from the parameters: stance postural gains and the
+/// nominal posture, the trunk's orientation gains, the joint acceleration bound (Table 2,
+/// Sec. 5). What a whole-body controller without the walking pattern generator uses.
+void configure_tasks(StandardTasks& tasks, const LocomotionParameters& p);
+
+/// Commands, changeable at any tick.
+struct LocomotionCommand {
+  Eigen::Vector3d twist = Eigen::Vector3d::Zero();  ///< forward, lateral [m/s], yaw rate [rad/s], in H
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();    ///< base roll, pitch, yaw offsets [rad]
+  double height = -1.0;      ///< base height [m]; <= 0: the nominal height
+  double step_height = -1.0; ///< [m]; < 0: the parameter's
+
+  /// Throws NonFiniteError or InvalidParameterError against the parameters' limits.
+  void validate(const LocomotionParameters& p) const;
+};
+
+}  // namespace legato

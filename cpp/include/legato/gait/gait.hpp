@@ -1,0 +1,34 @@
+// A gait as data (Sec. 3.1, Fig. 4): the timed sequence of lift-offs the scheduler plays.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace legato {
+
+/// Cycle time T, duty factor df = T_stance / T, and the phase of each leg's lift-off in the
+/// cycle, in [0, 1), one per foot in the model's feet order. Swing time T (1 - df), swing
+/// frequency 1 / (T (1 - df)).
+struct Gait {
+  std::string name = "trot";
+  double cycle_time = 1.0;    ///< T [s], > 0
+  double duty_factor = 0.55;  ///< df in (0, 1)
+  std::vector<double> liftoff_phase;  ///< one per leg, in [0, 1)
+
+  double swing_time() const { return cycle_time * (1.0 - duty_factor); }
+  double stance_time() const { return cycle_time * duty_factor; }
+  double swing_frequency() const { return 1.0 / swing_time(); }
+  /// Throws InvalidParameterError (naming the field, what is expected and what came).
+  void validate(int n_legs) const;
+
+  /// Diagonal pairs (LF+RH, then RF+LH), feet in the order LF, RF, LH, RH.
+  static Gait trot(double cycle_time = 0.9, double duty_factor = 0.55);
+  /// One leg at a time, LH, LF, RH, RF (the statically stable sequence), same feet order.
+  static Gait crawl(double cycle_time = 2.4, double duty_factor = 0.8);
+};
+
+/// The gaits, each validated for n_legs legs, with distinct names and at least one; throws
+/// InvalidParameterError or DimensionError.
+const std::vector<Gait>& validated(const std::vector<Gait>& gaits, int n_legs);
+
+}  // namespace legato

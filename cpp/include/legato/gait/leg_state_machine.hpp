@@ -1,0 +1,74 @@
+// The legs' state machines (Sec. 3.1, Fig. 5): stance and swing, lift-off on the scheduler's
+// trigger, touch-down on a detected contact (haptic) or by a time-out.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace legato {
+
+enum class LegPhase { Stance = 0, Swing };
+const char* to_string(LegPhase phase);
+
+/// One leg's state.
+struct LegState {
+  LegPhase phase = LegPhase::Stance;
+  double s = 0.0;              ///< swing phase f_sw t (Sec. 3.3)
+  double time_in_phase = 0.0;  ///< [s]
+  bool contact = false;        ///< contact detected this tick (the estimator's)
+  bool pending = false;        ///< a lift-off trigger waits for the leg to be ready
+  double since_touchdown = 0.0;  ///< [s], for the loading ramp (Sec. 4.2); infinite: loaded
+};
+
+/// The transition rules' parameters (LocomotionParameters holds them).
+struct LegTransitionRules {
+  double haptic_enable_phase = 0.5;      ///< contact detection off before this swing phase
+  double touchdown_timeout_phase = 1.0;  ///< swing phases past s = 1 before a forced touch-down
+  double min_stance_fraction = 0.5;      ///< of T_stance a leg stands before it may lift off
+  int min_stance_legs = 2;               ///< a lift-off waits while fewer would stay in stance
+};
+
+/// What the controller does at each transition, called in leg order as it happens.
+class LegTransitionHandler {
+ public:
+  virtual ~LegTransitionHandler() = default;
+  virtual void on_touchdown(int leg, bool timed_out) = 0;
+  virtual void on_liftoff(int leg) = 0;
+};
+
+class LegStateMachines {
+ public:
+  explicit LegStateMachines(int n_legs);
+
+  int size() const { return static_cast<int>(legs_.size()); }
+  const LegState& operator[](int leg) const { return legs_[leg]; }
+  void set_contact(int leg, bool contact) { legs_[leg].contact = contact; }
+  /// The phases' clocks: time in phase and since touch-down, by dt [s].
+  void advance_clocks(double dt);
+  /// Every leg in stance, fully loaded, no lift-off pending (standing up, down, or holding).
+  void hold_stance();
+  bool all_in_stance() const;
+  /// Stance flags, one per leg (for the estimators).
+  const std::vector<bool>& stance_flags() const { return stance_; }
+
+  /// One walking tick (Fig. 5). Swing legs advance their phase at swing_frequency [Hz] and end
+  /// on a contact detected past haptic_enable_phase, or at 1 + touchdown_timeout_phase
+  /// (`late_touchdowns` counts those). Stance legs triggered by the scheduler become pending;
+  /// pending legs that have stood for min_stance_fraction of stance_time [s] lift off together,
+  /// if at least min_stance_legs stay on the ground. No trigger is kept while the scheduler is
+  /// stopped. `handler` hears every transition.
+  void step(double dt, double swing_frequency, double stance_time,
+            const Eigen::Ref<const Eigen::VectorXi>& triggers, bool scheduler_running,
+            const LegTransitionRules& rules, LegTransitionHandler& handler);
+
+  int touchdowns() const { return touchdowns_; }
+  int late_touchdowns() const { return late_touchdowns_; }  ///< ended by the time-out
+
+ private:
+  void update_flags();
+  std::vector<LegState> legs_;
+  std::vector<bool> stance_;
+  int touchdowns_ = 0, late_touchdowns_ = 0;
+};
+
+}  // namespace legato

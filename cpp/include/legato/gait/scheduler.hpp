@@ -1,0 +1,43 @@
+// The gait scheduler (Sec. 3.1): when each leg should lift off.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "legato/gait/gait.hpp"
+
+namespace legato {
+
+/// A phase clock runs at 1 / T; a leg's trigger fires when the clock crosses its lift-off phase.
+/// The scheduler only says *when*; whether the leg may lift off (it must be in stance and have
+/// completed its step cycle) is the leg state machine's decision. A new gait is taken at the
+/// next cycle boundary, so no leg is cut short.
+class GaitScheduler {
+ public:
+  GaitScheduler(int n_legs, const Gait& gait);
+
+  /// Starts the clock so that legs with lift-off phase 0 fire on the next step.
+  void start();
+  void stop();
+  bool running() const { return running_; }
+  /// Advances the clock by dt [s]; triggers(i) is set to 1 for each leg whose lift-off phase was
+  /// crossed, 0 otherwise.
+  void step(double dt, Eigen::Ref<Eigen::VectorXi> triggers);
+
+  /// The gait to use from the next cycle boundary on (immediately when stopped).
+  void set_gait(const Gait& gait);
+  /// Changes T or df of the current gait now (the clock's phase is kept).
+  void set_timing(double cycle_time, double duty_factor);
+  const Gait& gait() const { return gait_; }
+  bool gait_change_pending() const { return pending_; }
+  double phase() const { return phase_; }  ///< in [0, 1)
+  int cycles() const { return cycles_; }
+
+ private:
+  int n_;
+  Gait gait_, next_;
+  bool pending_ = false, running_ = false;
+  double phase_ = 0.0;
+  int cycles_ = 0;
+};
+
+}  // namespace legato

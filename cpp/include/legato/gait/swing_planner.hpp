@@ -1,0 +1,56 @@
+// The swing legs' references each tick: the foothold (Eq. 19-25), re-planned from the command
+// and the base yaw, and the swing trajectory towards it (Eq. 26-29), in W.
+#pragma once
+
+#include <vector>
+
+#include "legato/gait/foothold_planner.hpp"
+#include "legato/gait/leg_state_machine.hpp"
+#include "legato/model/robot_model.hpp"
+
+namespace legato {
+
+class SwingPlanner {
+ public:
+  struct Parameters {
+    double step_height = 0.1;  ///< H_s [m]
+    double reach_depth = 0.1;  ///< reaching below the lift-off height [m] (Sec. 3.3)
+    double heading_rate_filter_time = 0.02;  ///< low-pass of W_R_S's rate for Eq. 28 [s]
+    Eigen::Vector2d terrain_roll_pitch = Eigen::Vector2d::Zero();  ///< in H [rad]
+  };
+
+  /// Hips (the legs' first joints) and virtual footholds (Fig. 6) in the base frame, 3 x n_feet.
+  SwingPlanner(const Matrix3X& hips, const Matrix3X& virtual_footholds);
+  /// The legs' first joints in the base frame, 3 x n_feet.
+  static Matrix3X hips(const RobotModel& model);
+  /// Virtual footholds (Fig. 6): the feet of the nominal posture in the base frame (H when the
+  /// trunk is level); with `center_on_com`, centred on that posture's centre of mass rather than
+  /// on the base frame's origin (HyQ's is 3 cm ahead of it): with no CoM planning, a support
+  /// polygon centred on the CoM keeps a three-legged crawl from falling towards the heavier end.
+  static Matrix3X virtual_footholds(const RobotModel& model, const Vector& nominal_posture, bool center_on_com);
+
+  /// A leg lifts off from where its foot is now (base-centred W).
+  void start_swing(int leg, const Eigen::Vector3d& foot_world);
+  /// Eq. 19-29 for every swing leg, writing its columns of foot_ref and foot_vel_ref
+  /// (base-centred W, [m], [m/s]): commanded twist (vx, vy in H [m/s], yaw rate [rad/s]),
+  /// swing frequency [Hz], the legs' phases, period dt [s].
+  void plan(const RobotModel& model, const LegStateMachines& legs, const Eigen::Vector3d& twist,
+            double swing_frequency, double dt, const Parameters& p, Matrix3X& foot_ref,
+            Matrix3X& foot_vel_ref);
+
+  const FootholdPlan& plan_of(int leg) const { return plans_[leg]; }
+  const Matrix3X& hips() const { return hips_; }
+  const Matrix3X& virtual_footholds() const { return virtual_footholds_; }
+
+ private:
+  struct Swing {
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< lift-off point, base-centred W [m]
+    double heading = 0.0;       ///< psi_s + psi of the last tick [rad] (NaN at lift-off)
+    double heading_rate = 0.0;  ///< its low-passed rate [rad/s]
+  };
+  Matrix3X hips_, virtual_footholds_;
+  std::vector<Swing> swings_;
+  std::vector<FootholdPlan> plans_;
+};
+
+}  // namespace legato

@@ -1,0 +1,35 @@
+// One QP back-end interface for the cascade. "activeset" (Legato's own dual active-set solver,
+// src/qp/active_set*.cpp) is the default; ProxQP (dense) and qpOASES (the paper's solver) are
+// the others.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "legato/qp/problem.hpp"
+
+namespace legato {
+
+class QpBackend {
+ public:
+  virtual ~QpBackend() = default;
+  virtual const char* name() const = 0;
+  /// Solves `qp`, writes the solution in x (size n). Any |bound| >= kNoBound is no bound.
+  virtual QpStatus solve(const QpProblem& qp, Eigen::Ref<Vector> x) = 0;
+  /// Iterations of the last solve.
+  virtual int iterations() const = 0;
+  /// Forgets the warm start.
+  virtual void reset() = 0;
+  /// Whether solve() reads H and g; false for a back-end that works from F, f and reg.
+  virtual bool needs_hessian() const { return true; }
+};
+
+/// "activeset", "proxqp" or "qpoases"; throws InvalidParameterError for another name or a
+/// back-end that this build lacks.
+std::unique_ptr<QpBackend> make_qp_backend(const std::string& name, int n, int n_eq, int n_in,
+                                           const QpSettings& settings);
+/// Back-ends compiled into this build.
+std::vector<std::string> available_qp_backends();
+
+}  // namespace legato

@@ -1,0 +1,117 @@
+#include "legato/controller/clik.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <algorithm>
+
+namespace legato {
+
+namespace {
+/// Damping of the legs' least-squares solves [m^2]: keeps the straight-knee singularity well posed.
+constexpr double kLegDamping = 1e-6;
+
+/// Joint velocities of a 3-joint leg for a foot velocity: damped least squares.
+Eigen::Vector3d damped_leg_solve(const Eigen::Matrix3d& J, const Eigen::Vector3d& foot_velocity) {
+  const Eigen::Matrix3d A = J * J.transpose() + kLegDamping * Eigen::Matrix3d::Identity();
+  return J.transpose() * A.llt().solve(foot_velocity);
+}
+}  // namespace
+
+Clik::Clik(const RobotModel& model, const Vector& initial)
+    : q_ref_(initial),
+      dq_ref_(Vector::Zero(model.n_joints())),
+      ref_feet_base_(Matrix3X::Zero(3, model.n_feet())),
+      ref_leg_jac_(Matrix::Zero(3 * model.n_feet(), 3)) {}
+
+void Clik::hold(const Eigen::Ref<const Vector>& q) {
+  q_ref_ = q;
+  dq_ref_.setZero();
+}
+
+void Clik::blend(const Vector& from, const Vector& to, double s, double ds) {
+  q_ref_ = from + s * (to - from);
+  dq_ref_ = ds * (to - from);
+}
+
+void Clik::hold_leg(const RobotModel& model, int leg, const Eigen::Ref<const Vector>& q) {
+  for (int j : model.leg_joints(leg)) {
+    q_ref_(j) = q(j);
+    dq_ref_(j) = 0.0;
+  }
+}
+
+void Clik::touchdown(const RobotModel& model, int leg, const LegStateMachines& legs,
+                     const Eigen::Ref<const Vector>& q, bool carry_lag, double max_lag) {
+  Eigen::Vector3d lag = Eigen::Vector3d::Zero();
+  int n_stance = 0;
+  if (carry_lag) {
+    model.reference_kinematics(q_ref_, ref_feet_base_, ref_leg_jac_);
+    const Eigen::Matrix3d& R = model.rotation_base_to_world();
+    for (int i = 0; i < legs.size(); ++i) {
+      if (i == leg || legs[i].phase != LegPhase::Stance) continue;
+      lag += R * ref_feet_base_.col(i) - model.foot_position_world(i);
+      ++n_stance;
+    }
+  }
+  hold_leg(model, leg, q);
+  if (n_stance == 0) return;
+  lag /= n_stance;
+  lag.z() = 0.0;
+  const double norm = lag.norm();
+  if (norm > max_lag) lag *= max_lag / norm;
+  const Eigen::Vector3d dq = damped_leg_solve(model.leg_jacobian(leg), lag);
+  const auto& joints = model.leg_joints(leg);
+  for (int k = 0; k < 3; ++k) q_ref_(joints[k]) += dq(k);
+}
+
+void Clik::step(const RobotModel& model, const LegStateMachines& legs, const Eigen::Vector3d& twist,
+                double height_error, double P, double dt, Matrix3X& foot_ref, Matrix3X& foot_vel_ref) {
+  const Eigen::Matrix3d& R_wb = model.rotation_base_to_world();
+  const Eigen::Matrix3d& R_wh = model.rotation_horizontal_to_world();
+  // Desired base angular velocity in the base frame (the references' rotation).
+  const Eigen::Vector3d omega_b = R_wb.transpose() * Eigen::Vector3d(0.0, 0.0, twist.z());
+  // Eq. 31, 32: the stance feet move against the desired height change.
+  const Eigen::Vector3d stance_vel =
+      -(R_wh * Eigen::Vector3d(twist.x(), twist.y(), 0.0)) + Eigen::Vector3d(0.0, 0.0, -P * height_error);
+  model.reference_kinematics(q_ref_, ref_feet_base_, ref_leg_jac_);
+  const auto& lo = model.joint_position_lower();
+  const auto& hi = model.joint_position_upper();
+  for (int i = 0; i < legs.size(); ++i) {
+    const Eigen::Vector3d p_b = ref_feet_base_.col(i);
+    const Eigen::Vector3d p_w = R_wb * p_b;
+    Eigen::Vector3d xdot_w;
+    if (legs[i].phase == LegPhase::Swing) {
+      // Eq. 30 with the integrated references' kinematics (standard CLIK).
+      xdot_w = foot_vel_ref.col(i) + P * (foot_ref.col(i) - p_w);
+    } else {
+      // Stance (Eq. 31): the foot stays on the ground while the base moves as commanded, so
+      // relative to the base it moves at minus the commanded velocity, plus the height change.
+      xdot_w = stance_vel;
+      foot_ref.col(i) = p_w;
+      foot_vel_ref.col(i) = stance_vel;
+    }
+    // Base-frame foot velocity J qdot = R^T xdot_w - omega x p (the base's own rotation).
+    const Eigen::Vector3d rhs = R_wb.transpose() * xdot_w - omega_b.cross(p_b);
+    const Eigen::Matrix3d J = ref_leg_jac_.middleRows<3>(3 * i);
+    const Eigen::Vector3d qdot = damped_leg_solve(J, rhs);
+    const auto& leg = model.leg_joints(i);
+    for (int k = 0; k < 3; ++k) {
+      const int j = leg[k];
+      double qd = q_ref_(j) + qdot(k) * dt;
+      double dqd = qdot(k);
+      if (qd < lo(j) || qd > hi(j)) {
+        qd = std::clamp(qd, lo(j), hi(j));
+        dqd = 0.0;
+      }
+      q_ref_(j) = qd;
+      dq_ref_(j) = dqd;
+    }
+  }
+}
+
+void Clik::feet_of_references(const RobotModel& model, Matrix3X& foot_ref) {
+  model.reference_kinematics(q_ref_, ref_feet_base_, ref_leg_jac_);
+  foot_ref.noalias() = model.rotation_base_to_world() * ref_feet_base_;
+}
+
+}  // namespace legato

@@ -1,0 +1,32 @@
+#include "legato/controller/command_shaping.hpp"
+
+#include <cmath>
+
+#include "legato/estimation/filters.hpp"
+
+namespace legato {
+
+void CommandShaper::shape_twist(const Eigen::Vector3d& command, double stance_time,
+                                double hip_radius, const LocomotionParameters& p) {
+  Eigen::Vector3d target = command;
+  // The legs' reach: a stance foot travels |v| T_stance relative to the base.
+  const double v = target.head<2>().norm() + std::abs(target.z()) * hip_radius;
+  const double v_max = p.max_stride / stance_time;
+  if (v > v_max) target *= v_max / v;
+  const double a_lin = p.linear_acceleration_limit * p.dt;
+  const double a_yaw = p.yaw_acceleration_limit * p.dt;
+  twist_.x() = rate_limit(twist_.x(), target.x(), a_lin);
+  twist_.y() = rate_limit(twist_.y(), target.y(), a_lin);
+  twist_.z() = rate_limit(twist_.z(), target.z(), a_yaw);
+}
+
+void CommandShaper::shape_orientation(const Eigen::Vector3d& target, const LocomotionParameters& p) {
+  const double step = p.orientation_rate * p.dt;
+  for (int k = 0; k < 3; ++k) rpy_offset_(k) = rate_limit(rpy_offset_(k), target(k), step);
+}
+
+void CommandShaper::shape_height(double target, const LocomotionParameters& p) {
+  height_ = rate_limit(height_, target, p.height_rate * p.dt);
+}
+
+}  // namespace legato

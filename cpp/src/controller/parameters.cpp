@@ -1,0 +1,103 @@
+#include "legato/controller/parameters.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "legato/core/checks.hpp"
+#include "legato/core/errors.hpp"
+#include "legato/wbc/standard_stacks.hpp"
+
+namespace legato {
+
+void LocomotionParameters::validate(int n, int n_feet) const {
+  struct Named {
+    double value;
+    const char* name;
+  };
+  const Named strictly_positive[] = {
+      {dt, "LocomotionParameters.dt"},
+      {contact_threshold, "LocomotionParameters.contact_threshold"},
+      {clik_gain, "LocomotionParameters.clik_gain"},
+      {stand_up_time, "LocomotionParameters.stand_up_time"},
+      {stand_down_time, "LocomotionParameters.stand_down_time"},
+      {nominal_height, "LocomotionParameters.nominal_height"},
+      {height_rate, "LocomotionParameters.height_rate"},
+      {height_estimate_rate, "LocomotionParameters.height_estimate_rate"},
+      {max_stride, "LocomotionParameters.max_stride"},
+      {max_height_correction, "LocomotionParameters.max_height_correction"},
+      {linear_acceleration_limit, "LocomotionParameters.linear_acceleration_limit"},
+      {yaw_acceleration_limit, "LocomotionParameters.yaw_acceleration_limit"},
+      {orientation_rate, "LocomotionParameters.orientation_rate"},
+      {stance_kp, "LocomotionParameters.stance_kp"},
+      {stance_kd, "LocomotionParameters.stance_kd"},
+      {swing_kp, "LocomotionParameters.swing_kp"},
+      {orientation_kp, "LocomotionParameters.orientation_kp"},
+      {orientation_kd, "LocomotionParameters.orientation_kd"},
+      {joint_acceleration_limit, "LocomotionParameters.joint_acceleration_limit"},
+      {max_command_tilt, "LocomotionParameters.max_command_tilt"},
+      {max_step_height, "LocomotionParameters.max_step_height"},
+      {max_stance_lag, "LocomotionParameters.max_stance_lag"},
+      {heading_rate_filter_time, "LocomotionParameters.heading_rate_filter_time"},
+      {acceleration_filter_time, "LocomotionParameters.acceleration_filter_time"},
+      {terrain_filter_time, "LocomotionParameters.terrain_filter_time"},
+      {terrain_max_inclination, "LocomotionParameters.terrain_max_inclination"},
+      {yaw_tracking_window, "LocomotionParameters.yaw_tracking_window"},
+  };
+  for (const auto& p : strictly_positive) detail::check_positive(p.value, p.name);
+  for (int k = 0; k < 3; ++k) detail::check_positive(swing_kd(k), "LocomotionParameters.swing_kd");
+  detail::check_non_negative(step_height, "LocomotionParameters.step_height", "m");
+  detail::check_non_negative(reach_depth, "LocomotionParameters.reach_depth", "m");
+  detail::check_non_negative(touchdown_timeout_phase, "LocomotionParameters.touchdown_timeout_phase");
+  detail::check_non_negative(load_time, "LocomotionParameters.load_time", "s");
+  detail::check_range(haptic_enable_phase, 0.0, 1.0, "LocomotionParameters.haptic_enable_phase");
+  detail::check_range(liftoff_min_stance_fraction, 0.0, 1.0,
+                      "LocomotionParameters.liftoff_min_stance_fraction");
+  if (min_stance_legs < 1 || min_stance_legs >= n_feet) {
+    throw InvalidParameterError("LocomotionParameters.min_stance_legs must be in [1, " +
+                                std::to_string(n_feet - 1) + "] (fewer than the " +
+                                std::to_string(n_feet) + " feet), got " +
+                                std::to_string(min_stance_legs));
+  }
+  if (nominal_posture.size() != 0) detail::check_vector(nominal_posture, n, "LocomotionParameters.nominal_posture");
+  if (rest_posture.size() != 0) detail::check_vector(rest_posture, n, "LocomotionParameters.rest_posture");
+  detail::check_finite(terrain_rpy, "LocomotionParameters.terrain_rpy");
+}
+
+LocomotionParameters LocomotionParameters::prepared(int n, int n_feet) const {
+  LocomotionParameters p = *this;
+  if (p.nominal_posture.size() == 0) p.nominal_posture = Vector::Zero(n);
+  p.validate(n, n_feet);
+  return p;
+}
+
+void configure_tasks(StandardTasks& tasks, const LocomotionParameters& p) {
+  const int n = static_cast<int>(tasks.posture->rows());
+  tasks.posture->set_gains(Vector::Constant(n, p.stance_kp), Vector::Constant(n, p.stance_kd));
+  if (p.nominal_posture.size() == n) tasks.posture->set_reference(p.nominal_posture, Vector::Zero(n));
+  tasks.orientation->set_gains(Eigen::Vector3d::Constant(p.orientation_kp),
+                               Eigen::Vector3d::Constant(p.orientation_kd));
+  tasks.joint_acceleration->set_limit(p.joint_acceleration_limit);
+}
+
+void LocomotionCommand::validate(const LocomotionParameters& p) const {
+  detail::check_finite(twist, "LocomotionCommand.twist");
+  detail::check_finite(rpy, "LocomotionCommand.rpy");
+  if (!std::isfinite(height)) {
+    throw NonFiniteError("LocomotionCommand.height must be finite, got " + std::to_string(height));
+  }
+  if (!std::isfinite(step_height)) {
+    throw NonFiniteError("LocomotionCommand.step_height must be finite, got " + std::to_string(step_height));
+  }
+  if (std::abs(rpy.x()) > p.max_command_tilt || std::abs(rpy.y()) > p.max_command_tilt) {
+    throw InvalidParameterError("LocomotionCommand.rpy roll and pitch must be within +-" +
+                                std::to_string(p.max_command_tilt) + " rad, got (" +
+                                std::to_string(rpy.x()) + ", " + std::to_string(rpy.y()) + ")");
+  }
+  if (step_height > p.max_step_height) {
+    throw InvalidParameterError("LocomotionCommand.step_height must be <= " +
+                                std::to_string(p.max_step_height) + " m, got " +
+                                std::to_string(step_height));
+  }
+}
+
+}  // namespace legato

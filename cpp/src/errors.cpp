@@ -1,2 +1,0 @@
-// Key function anchors for the error classes (their vtables live here).
-#include "legato/errors.hpp"

@@ -1,0 +1,52 @@
+#include "legato/gait/gait.hpp"
+
+#include <cmath>
+
+#include "legato/core/errors.hpp"
+
+namespace legato {
+
+void Gait::validate(int n_legs) const {
+  if (!(cycle_time > 0.0) || !std::isfinite(cycle_time)) {
+    throw InvalidParameterError("gait '" + name + "': cycle_time must be a finite number > 0 s, got " +
+                                std::to_string(cycle_time));
+  }
+  if (!(duty_factor > 0.0 && duty_factor < 1.0)) {
+    throw InvalidParameterError("gait '" + name + "': duty_factor must be in (0, 1), got " +
+                                std::to_string(duty_factor));
+  }
+  if (static_cast<int>(liftoff_phase.size()) != n_legs) {
+    throw DimensionError("gait '" + name + "': liftoff_phase must have one entry per leg (" +
+                         std::to_string(n_legs) + "), got " + std::to_string(liftoff_phase.size()));
+  }
+  for (size_t i = 0; i < liftoff_phase.size(); ++i) {
+    const double p = liftoff_phase[i];
+    if (!(p >= 0.0 && p < 1.0)) {
+      throw InvalidParameterError("gait '" + name + "': liftoff_phase[" + std::to_string(i) +
+                                  "] must be in [0, 1), got " + std::to_string(p));
+    }
+  }
+}
+
+const std::vector<Gait>& validated(const std::vector<Gait>& gaits, int n_legs) {
+  if (gaits.empty()) throw InvalidParameterError("a controller needs at least one gait, got none");
+  for (size_t i = 0; i < gaits.size(); ++i) {
+    gaits[i].validate(n_legs);
+    for (size_t j = 0; j < i; ++j) {
+      if (gaits[i].name == gaits[j].name) {
+        throw InvalidParameterError("gait names must be distinct; '" + gaits[i].name + "' appears twice");
+      }
+    }
+  }
+  return gaits;
+}
+
+Gait Gait::trot(double cycle_time, double duty_factor) {
+  return Gait{"trot", cycle_time, duty_factor, {0.0, 0.5, 0.5, 0.0}};  // LF+RH, then RF+LH
+}
+
+Gait Gait::crawl(double cycle_time, double duty_factor) {
+  return Gait{"crawl", cycle_time, duty_factor, {0.25, 0.75, 0.0, 0.5}};  // LH, LF, RH, RF
+}
+
+}  // namespace legato

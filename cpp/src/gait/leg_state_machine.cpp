@@ -1,0 +1,98 @@
+#include "legato/gait/leg_state_machine.hpp"
+
+#include <limits>
+
+namespace legato {
+
+namespace {
+constexpr double kLoaded = std::numeric_limits<double>::infinity();  // touched down long ago
+}  // namespace
+
+const char* to_string(LegPhase phase) { return phase == LegPhase::Stance ? "stance" : "swing"; }
+
+LegStateMachines::LegStateMachines(int n_legs) : legs_(n_legs), stance_(n_legs, true) {
+  for (auto& l : legs_) l.since_touchdown = kLoaded;
+}
+
+void LegStateMachines::advance_clocks(double dt) {
+  for (auto& l : legs_) {
+    l.time_in_phase += dt;
+    l.since_touchdown += dt;
+  }
+}
+
+void LegStateMachines::hold_stance() {
+  for (auto& l : legs_) {
+    l.phase = LegPhase::Stance;
+    l.pending = false;
+    l.since_touchdown = kLoaded;
+  }
+  update_flags();
+}
+
+bool LegStateMachines::all_in_stance() const {
+  for (const auto& l : legs_) {
+    if (l.phase != LegPhase::Stance) return false;
+  }
+  return true;
+}
+
+void LegStateMachines::update_flags() {
+  for (int i = 0; i < size(); ++i) stance_[i] = legs_[i].phase == LegPhase::Stance;
+}
+
+void LegStateMachines::step(double dt, double swing_frequency, double stance_time,
+                            const Eigen::Ref<const Eigen::VectorXi>& triggers,
+                            bool scheduler_running, const LegTransitionRules& rules,
+                            LegTransitionHandler& handler) {
+  const int n = size();
+  for (int i = 0; i < n; ++i) {
+    LegState& l = legs_[i];
+    if (l.phase == LegPhase::Swing) {
+      l.s += dt * swing_frequency;
+      // Fig. 5: Swing -> Stance on a detected contact, once the swing is past its first half;
+      // past the planned swing, by the time-out (a missed touch-down delays, never stalls).
+      const bool touched = l.s >= rules.haptic_enable_phase && l.contact;
+      const bool timed_out = !touched && l.s >= 1.0 + rules.touchdown_timeout_phase;
+      if (touched || timed_out) {
+        l.phase = LegPhase::Stance;
+        l.time_in_phase = 0.0;
+        l.since_touchdown = 0.0;
+        ++touchdowns_;
+        if (timed_out) ++late_touchdowns_;
+        handler.on_touchdown(i, timed_out);
+      }
+    } else if (triggers(i)) {
+      l.pending = true;
+    }
+  }
+  // Fig. 5: Stance -> Swing on the scheduler's trigger, once the leg has stood for (at least a
+  // fraction of) its stance time: a late touch-down delays the lift-off instead of skipping it.
+  // Legs triggered together lift together, and only if enough legs stay on the ground.
+  const double min_stance = rules.min_stance_fraction * stance_time;
+  auto ready = [&](const LegState& l) {
+    return l.phase == LegPhase::Stance && l.pending && scheduler_running && l.time_in_phase >= min_stance;
+  };
+  int stance = 0, n_ready = 0;
+  for (const auto& l : legs_) {
+    stance += l.phase == LegPhase::Stance ? 1 : 0;
+    n_ready += ready(l) ? 1 : 0;
+  }
+  if (n_ready > 0 && stance - n_ready >= rules.min_stance_legs) {
+    for (int i = 0; i < n; ++i) {
+      LegState& l = legs_[i];
+      if (!ready(l)) continue;
+      l.phase = LegPhase::Swing;
+      l.s = 0.0;
+      l.time_in_phase = 0.0;
+      l.pending = false;
+      handler.on_liftoff(i);
+    }
+  }
+  if (!scheduler_running) {
+    for (auto& l : legs_) l.pending = false;
+  }
+  update_flags();
+}
+
+}  // namespace legato

@@ -1,0 +1,78 @@
+#include "legato/gait/scheduler.hpp"
+
+#include <cmath>
+
+namespace legato {
+
+GaitScheduler::GaitScheduler(int n_legs, const Gait& gait) : n_(n_legs), gait_(gait), next_(gait) {
+  gait.validate(n_legs);
+}
+
+void GaitScheduler::start() {
+  if (running_) return;
+  running_ = true;
+  if (pending_) {
+    gait_ = next_;
+    pending_ = false;
+  }
+  // Just below 1: the first step wraps the clock, firing the legs whose phase is 0.
+  phase_ = std::nextafter(1.0, 0.0);
+  cycles_ = -1;
+}
+
+void GaitScheduler::stop() { running_ = false; }
+
+void GaitScheduler::set_gait(const Gait& gait) {
+  gait.validate(n_);
+  if (running_) {
+    next_ = gait;
+    pending_ = true;
+  } else {
+    gait_ = gait;
+    pending_ = false;
+  }
+}
+
+void GaitScheduler::set_timing(double cycle_time, double duty_factor) {
+  Gait g = gait_;
+  g.cycle_time = cycle_time;
+  g.duty_factor = duty_factor;
+  g.validate(n_);
+  gait_.cycle_time = cycle_time;
+  gait_.duty_factor = duty_factor;
+  if (pending_) {
+    next_.cycle_time = cycle_time;
+    next_.duty_factor = duty_factor;
+  }
+}
+
+void GaitScheduler::step(double dt, Eigen::Ref<Eigen::VectorXi> triggers) {
+  triggers.setZero();
+  if (!running_) return;
+  const double p0 = phase_;
+  double p1 = p0 + dt / gait_.cycle_time;
+  if (p1 >= 1.0) {
+    // Cycle boundary: a pending gait starts here; its legs with phase in [0, p1 - 1] fire.
+    p1 -= 1.0;
+    ++cycles_;
+    for (int i = 0; i < n_; ++i) {
+      const double p = gait_.liftoff_phase[i];
+      if (p > p0) triggers(i) = 1;
+    }
+    if (pending_) {
+      gait_ = next_;
+      pending_ = false;
+    }
+    for (int i = 0; i < n_; ++i) {
+      if (gait_.liftoff_phase[i] <= p1) triggers(i) = 1;
+    }
+  } else {
+    for (int i = 0; i < n_; ++i) {
+      const double p = gait_.liftoff_phase[i];
+      if (p > p0 && p <= p1) triggers(i) = 1;
+    }
+  }
+  phase_ = p1;
+}
+
+}  // namespace legato

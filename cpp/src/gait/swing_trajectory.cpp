@@ -1,0 +1,44 @@
+#include "legato/gait/swing_trajectory.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "legato/core/math.hpp"
+
+namespace legato {
+
+void swing_trajectory(double s, double L, double H, double f, double reach_depth,
+                      Eigen::Vector3d& x, Eigen::Vector3d& v) {
+  const double w = kPi * f;  // d(pi s)/dt
+  if (s <= 1.0) {
+    const double a = kPi * std::max(s, 0.0);
+    x << 0.5 * L * (1.0 - std::cos(a)), 0.0, H * std::sin(a);      // Eq. 26
+    v << 0.5 * L * w * std::sin(a), 0.0, H * w * std::cos(a);      // Eq. 29
+    return;
+  }
+  // Reaching (Sec. 3.3): the sine goes on below the lift-off height until contact.
+  const double depth = std::max(reach_depth, 0.0);
+  x.x() = L;
+  x.y() = 0.0;
+  v.setZero();
+  if (H > 0.0 && depth > 0.0) {
+    // z = H sin(pi s) until it reaches -depth (s = 1 + asin(depth / H) / pi when depth <= H),
+    // beyond which it holds; when depth > H the sine's trough is followed by a hold at -H.
+    const double z = H * std::sin(kPi * s);
+    const double floor_z = -std::min(depth, H);
+    if (s < 1.5 && z > floor_z) {
+      x.z() = z;
+      v.z() = H * w * std::cos(kPi * s);
+    } else {
+      x.z() = floor_z;
+    }
+  } else {
+    x.z() = 0.0;
+  }
+}
+
+Eigen::Matrix3d swing_frame_rotation(double heading, double roll, double pitch) {
+  return rotation_from_rpy(roll, pitch, heading);
+}
+
+}  // namespace legato

@@ -1,0 +1,309 @@
+// Pinocchio is included only here, so the rest of the core compiles fast and its headers stay
+// free of Pinocchio's.
+#include "legato/model/robot_model.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <pinocchio/algorithm/center-of-mass.hpp>
+#include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/jacobian.hpp>
+#include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/model.hpp>
+#include <pinocchio/algorithm/rnea.hpp>
+#include <pinocchio/multibody/data.hpp>
+#include <pinocchio/multibody/model.hpp>
+#include <pinocchio/parsers/urdf.hpp>
+#include <sstream>
+
+#include "legato/core/checks.hpp"
+#include "legato/core/errors.hpp"
+
+namespace legato {
+
+struct RobotModel::Impl {
+  pinocchio::Model model;
+  std::unique_ptr<pinocchio::Data> data;
+  std::unique_ptr<pinocchio::Data> ref_data;  // for reference_kinematics
+  Vector ref_q;
+  Matrix ref_jac6;
+  std::vector<std::vector<int>> leg_joints;
+  std::vector<Eigen::Vector3d> hips;
+  std::vector<pinocchio::FrameIndex> foot_frame_ids;
+  std::vector<std::string> joint_names;
+  std::vector<std::string> foot_names;
+  Vector lower, upper, effort;
+  Vector a_zero;
+  double mass = 0.0;
+};
+
+
+RobotModel::RobotModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) { allocate(); }
+RobotModel::~RobotModel() = default;
+
+static void build_checks(const pinocchio::Model& model, const std::vector<std::string>& feet,
+                         RobotModel::Impl& impl) {
+  if (model.njoints < 2 || model.joints[1].shortname() != "JointModelFreeFlyer") {
+    throw ModelError("the model must have a free-flyer root joint");
+  }
+  if (model.nq != model.nv + 1) {
+    throw ModelError("every actuated joint must have one degree of freedom (revolute or "
+                     "prismatic); this URDF has nq = " + std::to_string(model.nq) +
+                     " and nv = " + std::to_string(model.nv) +
+                     " (continuous or multi-DoF joints are not supported)");
+  }
+  if (feet.empty()) throw ModelError("at least one foot frame is needed, got none");
+  for (const auto& name : feet) {
+    if (!model.existFrame(name)) {
+      std::vector<std::string> frames;
+      for (const auto& f : model.frames) {
+        if (f.type == pinocchio::BODY || f.type == pinocchio::FIXED_JOINT) frames.push_back(f.name);
+      }
+      throw UnknownNameError("foot frame '" + name + "' is not in the model; frames are: " +
+                             detail::join_names(frames));
+    }
+    const auto fid = model.getFrameId(name);
+    impl.foot_frame_ids.push_back(fid);
+    std::vector<int> leg;
+    for (const auto j : model.supports[model.frames[fid].parentJoint]) {
+      if (j >= 2) leg.push_back(model.joints[j].idx_v() - 6);
+    }
+    impl.leg_joints.push_back(leg);
+  }
+  for (pinocchio::JointIndex j = 2; j < static_cast<pinocchio::JointIndex>(model.njoints); ++j) {
+    impl.joint_names.push_back(model.names[j]);
+  }
+  impl.foot_names = feet;
+  const int n = model.nv - 6;
+  impl.lower = model.lowerPositionLimit.tail(n);
+  impl.upper = model.upperPositionLimit.tail(n);
+  impl.effort = model.effortLimit.tail(n);
+  impl.a_zero = Vector::Zero(model.nv);
+  double mass = 0.0;
+  for (const auto& inertia : model.inertias) mass += inertia.mass();
+  impl.mass = mass;
+}
+
+std::shared_ptr<RobotModel> RobotModel::from_urdf_string(const std::string& urdf_xml,
+                                                         const std::vector<std::string>& feet) {
+  auto impl = std::make_unique<Impl>();
+  try {
+    pinocchio::urdf::buildModelFromXML(urdf_xml, pinocchio::JointModelFreeFlyer(), impl->model);
+  } catch (const std::exception& e) {
+    throw ModelError(std::string("cannot build a model from the URDF: ") + e.what());
+  }
+  build_checks(impl->model, feet, *impl);
+  impl->data = std::make_unique<pinocchio::Data>(impl->model);
+  impl->ref_data = std::make_unique<pinocchio::Data>(impl->model);
+  impl->ref_q = pinocchio::neutral(impl->model);
+  impl->ref_jac6 = Matrix::Zero(6, impl->model.nv);
+  pinocchio::forwardKinematics(impl->model, *impl->ref_data, impl->ref_q);
+  for (size_t i = 0; i < impl->leg_joints.size(); ++i) {
+    const auto& leg = impl->leg_joints[i];
+    Eigen::Vector3d hip = Eigen::Vector3d::Zero();
+    if (!leg.empty()) {
+      // The joint whose velocity index is 6 + leg[0].
+      for (pinocchio::JointIndex j = 2; j < static_cast<pinocchio::JointIndex>(impl->model.njoints); ++j) {
+        if (impl->model.joints[j].idx_v() - 6 == leg[0]) hip = impl->ref_data->oMi[j].translation();
+      }
+    }
+    impl->hips.push_back(hip);
+  }
+  return std::shared_ptr<RobotModel>(new RobotModel(std::move(impl)));
+}
+
+std::shared_ptr<RobotModel> RobotModel::from_urdf_file(const std::string& urdf_path,
+                                                       const std::vector<std::string>& feet) {
+  std::ifstream file(urdf_path);
+  if (!file) throw ModelError("cannot read the URDF file '" + urdf_path + "'");
+  std::stringstream text;
+  text << file.rdbuf();
+  return from_urdf_string(text.str(), feet);
+}
+
+void RobotModel::allocate() {
+  const int nv = impl_->model.nv;
+  const int nf = n_feet();
+  q_ = pinocchio::neutral(impl_->model);
+  v_ = Vector::Zero(nv);
+  h_ = Vector::Zero(nv);
+  M_ = Matrix::Zero(nv, nv);
+  foot_jac_ = Matrix::Zero(3 * nf, nv);
+  base_rot_jac_ = Matrix::Zero(3, nv);
+  foot_pos_world_ = Matrix3X::Zero(3, nf);
+  foot_drift_ = Matrix3X::Zero(3, nf);
+  jac6_ = Matrix::Zero(6, nv);
+}
+
+int RobotModel::nq() const { return impl_->model.nq; }
+int RobotModel::nv() const { return impl_->model.nv; }
+int RobotModel::n_joints() const { return impl_->model.nv - 6; }
+int RobotModel::n_feet() const { return static_cast<int>(impl_->foot_frame_ids.size()); }
+const std::vector<std::string>& RobotModel::joint_names() const { return impl_->joint_names; }
+const std::vector<std::string>& RobotModel::foot_names() const { return impl_->foot_names; }
+double RobotModel::total_mass() const { return impl_->mass; }
+double RobotModel::gravity() const { return impl_->model.gravity.linear().norm(); }
+const Vector& RobotModel::joint_position_lower() const { return impl_->lower; }
+const Vector& RobotModel::joint_position_upper() const { return impl_->upper; }
+const Vector& RobotModel::joint_torque_limit() const { return impl_->effort; }
+
+int RobotModel::joint_index(const std::string& name) const {
+  const auto& names = impl_->joint_names;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<int>(i);
+  }
+  throw UnknownNameError("unknown joint '" + name + "'; joints are: " + detail::join_names(names));
+}
+
+int RobotModel::foot_index(const std::string& name) const {
+  const auto& names = impl_->foot_names;
+  for (size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<int>(i);
+  }
+  throw UnknownNameError("unknown foot '" + name + "'; feet are: " + detail::join_names(names));
+}
+
+void RobotModel::update(const Eigen::Ref<const Eigen::Vector4d>& quat,
+                        const Eigen::Ref<const Eigen::Vector3d>& omega,
+                        const Eigen::Ref<const Vector>& q_joints,
+                        const Eigen::Ref<const Vector>& v_joints) {
+  detail::check_finite(quat, "quat_base_to_world");
+  const double norm = quat.norm();
+  if (!(norm > 1e-6)) {
+    throw InvalidParameterError("quat_base_to_world must be a non-zero quaternion (x, y, z, w), got norm " +
+                                std::to_string(norm));
+  }
+  detail::check_finite(omega, "omega_base_local");
+  detail::check_vector(q_joints, n_joints(), "q_joints");
+  detail::check_vector(v_joints, n_joints(), "v_joints");
+  update_unchecked(quat, omega, q_joints, v_joints);
+}
+
+void RobotModel::update_unchecked(const Eigen::Ref<const Eigen::Vector4d>& quat,
+                                  const Eigen::Ref<const Eigen::Vector3d>& omega,
+                                  const Eigen::Ref<const Vector>& q_joints,
+                                  const Eigen::Ref<const Vector>& v_joints) {
+  const auto& model = impl_->model;
+  auto& data = *impl_->data;
+  const int n = n_joints();
+  // Sec. 2.4.1: the base position and linear velocity are zero; only the IMU enters.
+  q_.head<3>().setZero();
+  q_.segment<4>(3) = quat / quat.norm();
+  q_.tail(n) = q_joints;
+  v_.head<3>().setZero();
+  v_.segment<3>(3) = omega;
+  v_.tail(n) = v_joints;
+  omega_local_ = omega;
+
+  // Second-order kinematics with zero acceleration: data.a gives the drift terms J̇ v.
+  pinocchio::forwardKinematics(model, data, q_, v_, impl_->a_zero);
+  pinocchio::computeJointJacobians(model, data);
+  R_wb_ = data.oMi[1].rotation();
+  yaw_ = std::atan2(R_wb_(1, 0), R_wb_(0, 0));
+  const double c = std::cos(yaw_), s = std::sin(yaw_);
+  R_wh_ << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+
+  for (int i = 0; i < n_feet(); ++i) {
+    const auto fid = impl_->foot_frame_ids[i];
+    foot_pos_world_.col(i) = pinocchio::updateFramePlacement(model, data, fid).translation();
+    jac6_.setZero();
+    pinocchio::getFrameJacobian(model, data, fid, pinocchio::LOCAL_WORLD_ALIGNED, jac6_);
+    foot_jac_.middleRows(3 * i, 3) = jac6_.topRows<3>();
+    foot_drift_.col(i) =
+        pinocchio::getFrameClassicalAcceleration(model, data, fid, pinocchio::LOCAL_WORLD_ALIGNED)
+            .linear();
+  }
+  jac6_.setZero();
+  pinocchio::getJointJacobian(model, data, 1, pinocchio::LOCAL_WORLD_ALIGNED, jac6_);
+  base_rot_jac_ = jac6_.bottomRows<3>();
+  base_rot_drift_ = pinocchio::getAcceleration(model, data, 1, pinocchio::LOCAL_WORLD_ALIGNED).angular();
+
+  pinocchio::crba(model, data, q_, pinocchio::Convention::WORLD);
+  M_.triangularView<Eigen::Upper>() = data.M.triangularView<Eigen::Upper>();
+  M_.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>();
+  h_ = pinocchio::nonLinearEffects(model, data, q_, v_);
+  updated_ = true;
+}
+
+const std::vector<int>& RobotModel::leg_joints(int foot) const {
+  if (foot < 0 || foot >= n_feet()) {
+    throw UnknownNameError("foot index must be in [0, " + std::to_string(n_feet()) + "), got " +
+                           std::to_string(foot));
+  }
+  return impl_->leg_joints[foot];
+}
+
+Eigen::Matrix3d RobotModel::leg_jacobian(int foot) const {
+  const auto& leg = impl_->leg_joints[foot];
+  Eigen::Matrix3d J;
+  for (int k = 0; k < 3; ++k) J.col(k) = foot_jac_.block<3, 1>(3 * foot, 6 + leg[k]);
+  return J;
+}
+
+Eigen::Matrix3d RobotModel::leg_mass_matrix(int foot) const {
+  const auto& leg = impl_->leg_joints[foot];
+  Eigen::Matrix3d M;
+  for (int a = 0; a < 3; ++a) {
+    for (int b = 0; b < 3; ++b) M(a, b) = M_(6 + leg[a], 6 + leg[b]);
+  }
+  return M;
+}
+
+Vector RobotModel::legs_to_joints(const std::vector<Eigen::Vector3d>& per_leg) const {
+  if (static_cast<int>(per_leg.size()) != n_feet()) {
+    throw DimensionError("legs_to_joints needs one (hip, thigh, knee) triple per foot (" +
+                         std::to_string(n_feet()) + "), got " + std::to_string(per_leg.size()));
+  }
+  Vector q = Vector::Zero(n_joints());
+  for (int i = 0; i < n_feet(); ++i) {
+    const auto& leg = impl_->leg_joints[i];
+    if (leg.size() != 3) {
+      throw DimensionError("legs_to_joints: foot '" + impl_->foot_names[i] + "' is moved by " +
+                           std::to_string(leg.size()) + " joints, not 3");
+    }
+    for (int k = 0; k < 3; ++k) q(leg[k]) = per_leg[i](k);
+  }
+  return q;
+}
+
+Eigen::Vector3d RobotModel::hip_position_base(int foot) const {
+  leg_joints(foot);  // checks the index
+  return impl_->hips[foot];
+}
+
+void RobotModel::reference_kinematics(const Eigen::Ref<const Vector>& q_joints,
+                                      Eigen::Ref<Matrix3X> feet_base,
+                                      Eigen::Ref<Matrix> leg_jacobians) const {
+  const auto& model = impl_->model;
+  auto& data = *impl_->ref_data;
+  // Base at the origin with identity orientation: LOCAL_WORLD_ALIGNED is the base frame.
+  impl_->ref_q.tail(n_joints()) = q_joints;
+  pinocchio::computeJointJacobians(model, data, impl_->ref_q);
+  leg_jacobians.setZero();
+  for (int i = 0; i < n_feet(); ++i) {
+    const auto fid = impl_->foot_frame_ids[i];
+    feet_base.col(i) = pinocchio::updateFramePlacement(model, data, fid).translation();
+    impl_->ref_jac6.setZero();
+    pinocchio::getFrameJacobian(model, data, fid, pinocchio::LOCAL_WORLD_ALIGNED, impl_->ref_jac6);
+    const auto& leg = impl_->leg_joints[i];
+    for (size_t k = 0; k < leg.size() && static_cast<Eigen::Index>(k) < leg_jacobians.cols(); ++k) {
+      leg_jacobians.block<3, 1>(3 * i, k) = impl_->ref_jac6.block<3, 1>(0, 6 + leg[k]);
+    }
+  }
+}
+
+Eigen::Vector3d RobotModel::com_base(const Eigen::Ref<const Vector>& q_joints) const {
+  detail::check_vector(q_joints, n_joints(), "q_joints");
+  impl_->ref_q.tail(n_joints()) = q_joints;
+  return pinocchio::centerOfMass(impl_->model, *impl_->ref_data, impl_->ref_q);
+}
+
+void RobotModel::inverse_dynamics(const Eigen::Ref<const Vector>& a,
+                                  const Eigen::Ref<const Vector>& forces,
+                                  Eigen::Ref<Vector> tau) const {
+  tau.noalias() = M_ * a;
+  tau += h_;
+  tau.noalias() -= foot_jac_.transpose() * forces;
+}
+
+}  // namespace legato

@@ -1,0 +1,258 @@
+// Legato's active-set back-end, part 1: construction, the solve's outline, the elimination of
+// the equalities and the reduced cost (the dual method is in active_set_dual.cpp).
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <cmath>
+
+#include "active_set.hpp"
+
+namespace legato {
+
+namespace detail {
+
+ActiveSetBackend::ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& s)
+    : n_(n),
+      n_eq_(n_eq),
+      n_in_(n_in),
+      m_max_(2 * (n_in + n)),
+      settings_(s),
+      Af_(RowMatrix::Zero(n_eq, n)),
+      beq_(Vector::Zero(n_eq)),
+      c_(Vector::Zero(n_eq)),
+      lu_(n_eq, n),
+      Z_(Matrix::Zero(n, n)),
+      xfix_(Vector::Zero(n)),
+      slack_(Vector::Zero(2 * (n_in + n))),
+      fixed_(n, 0),
+      w_(Vector::Zero(n)),
+      xp_(Vector::Zero(n)),
+      HZ_(Matrix::Zero(n, n)),
+      HB_(Matrix::Zero(n, n)),
+      HZB_(Matrix::Zero(n, n)),
+      K_(Matrix::Zero(n, n)),
+      CZ_(Matrix::Zero(n_in, n)),
+      FZ_(Matrix::Zero(n, n)),
+      FB_(Matrix::Zero(n, n)),
+      CB_(Matrix::Zero(n_in, n)),
+      cx_(Vector::Zero(n_in)),
+      ws_(Vector::Zero(n)),
+      res_(Vector::Zero(n)),
+      basic_(n, 0),
+      nonbasic_(n, 0),
+      yidx_(n, -1),
+      uj_(2 * n, 0),
+      usg_(Vector::Zero(2 * n)),
+      bu_(Vector::Zero(2 * n)),
+      G_(Matrix::Zero(n, n)),
+      a_(Vector::Zero(n)),
+      J_(Matrix::Zero(n, n)),
+      R_(Matrix::Zero(n, n)),
+      N_(Matrix::Zero(m_max_, n)),
+      bn_(Vector::Zero(m_max_)),
+      y_(Vector::Zero(n)),
+      d_(Vector::Zero(n)),
+      zdir_(Vector::Zero(n)),
+      r_(Vector::Zero(n)),
+      u_(Vector::Zero(n + 1)),
+      tmp_(Vector::Zero(n)),
+      active_(n + 1, -1),
+      is_active_(m_max_, 0) {
+  lu_.setThreshold(1e-10);
+}
+
+QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
+  iterations_ = 0;
+  if (!eliminate_equalities(p)) return QpStatus::PrimalInfeasible;
+  const int nz = nz_;
+  const auto Z = Z_.leftCols(nz);
+  const int r = rank_;
+  if (p.has_least_squares) {
+    reduced_cost_least_squares(p);
+  } else {
+    reduced_cost_hessian(p);
+  }
+  // One-sided constraints n^T y >= b in the reduced variables; general rows C Z = C_N - C_B K.
+  m_ = 0;
+  mu_ = 0;
+  infeasible_rows_ = false;
+  if (n_in_ > 0) {
+    for (int j = 0; j < nz; ++j) CZ_.col(j) = p.C.col(nonbasic_[j]);
+    if (r > 0) {
+      for (int i = 0; i < r; ++i) CB_.col(i) = p.C.col(basic_[i]);
+      CZ_.leftCols(nz).noalias() -= CB_.leftCols(r) * K_.topLeftCorner(r, nz);
+    }
+    cx_.noalias() = p.C * xp_;
+  }
+  for (int i = 0; i < n_in_; ++i) add_row(i, p.l[i], p.u[i]);
+  for (int i = 0; i < n_; ++i) {
+    if (p.lb[i] == p.ub[i]) continue;  // fixed: an equality, already eliminated
+    add_unit_row(i, p.lb[i], p.ub[i]);
+  }
+  if (infeasible_rows_) return QpStatus::PrimalInfeasible;
+  if (nz == 0) {
+    // Fully determined by the equalities: only check feasibility.
+    for (int c = 0; c < m_ + mu_; ++c) {
+      if (bound(c) > feas_tol(c)) return QpStatus::PrimalInfeasible;
+    }
+    x = xp_;
+    return QpStatus::Solved;
+  }
+  const QpStatus status = goldfarb_idnani(nz);
+  if (status != QpStatus::Solved) return status;
+  x = xp_;
+  x.noalias() += Z * y_.head(nz);
+  if (!x.allFinite()) return QpStatus::NonFinite;
+  return QpStatus::Solved;
+}
+
+// Reduced cost from H, using Z's structure (identity on N, -K on B): H Z = H_N - H_B K and
+// Z^T (H Z) = (H Z)_N - K^T (H Z)_B. H is symmetric, so its columns are its rows.
+void ActiveSetBackend::reduced_cost_hessian(const QpProblem& p) {
+  const int nz = nz_, r = rank_;
+  for (int j = 0; j < nz; ++j) HZ_.col(j) = p.H.row(nonbasic_[j]).transpose();
+  if (r > 0) {
+    for (int i = 0; i < r; ++i) HB_.col(i) = p.H.row(basic_[i]).transpose();
+    HZ_.leftCols(nz).noalias() -= HB_.leftCols(r) * K_.topLeftCorner(r, nz);
+  }
+  for (int j = 0; j < nz; ++j) G_.row(j).head(nz) = HZ_.row(nonbasic_[j]).head(nz);
+  tmp_.noalias() = p.H * xp_;
+  tmp_ += p.g;
+  reduce_gradient();
+  if (r > 0) {
+    for (int i = 0; i < r; ++i) HZB_.row(i).head(nz) = HZ_.row(basic_[i]).head(nz);
+    G_.topLeftCorner(nz, nz).noalias() -= K_.topLeftCorner(r, nz).transpose() * HZB_.topLeftCorner(r, nz);
+  }
+}
+
+// Reduced cost from the least-squares form: with FZ = F_N - F_B K,
+// Z^T H Z = FZ^T FZ + diag(reg_N) + K^T diag(reg_B) K, and the gradient at x_p is
+// F^T (F x_p - f) + reg o x_p. Forming H (n^2 r) is never needed.
+void ActiveSetBackend::reduced_cost_least_squares(const QpProblem& p) {
+  const int nz = nz_, r = rank_, nr = static_cast<int>(p.f.size());
+  if (FZ_.rows() < nr) {  // sized at the first solve: a level's row count never changes
+    FZ_.resize(nr, n_);
+    FB_.resize(nr, n_);
+    res_.resize(nr);
+  }
+  auto FZ = FZ_.topLeftCorner(nr, nz);
+  for (int j = 0; j < nz; ++j) FZ.col(j) = p.F.col(nonbasic_[j]);
+  if (r > 0) {
+    auto FB = FB_.topLeftCorner(nr, r);
+    for (int i = 0; i < r; ++i) FB.col(i) = p.F.col(basic_[i]);
+    FZ.noalias() -= FB * K_.topLeftCorner(r, nz);
+  }
+  // Only the lower triangle: the Cholesky factorization reads nothing else.
+  auto G = G_.topLeftCorner(nz, nz);
+  G.setZero();
+  G.selfadjointView<Eigen::Lower>().rankUpdate(FZ.transpose());
+  for (int j = 0; j < nz; ++j) G(j, j) += p.reg[nonbasic_[j]];
+  if (r > 0) {
+    auto KD = HZB_.topLeftCorner(r, nz);  // diag(sqrt(reg_B)) K
+    for (int i = 0; i < r; ++i) KD.row(i) = std::sqrt(p.reg[basic_[i]]) * K_.row(i).head(nz);
+    G.selfadjointView<Eigen::Lower>().rankUpdate(KD.transpose());
+  }
+  res_.head(nr).noalias() = p.F * xp_;
+  res_.head(nr) -= p.f;
+  tmp_.noalias() = p.F.transpose() * res_.head(nr);
+  tmp_ += p.reg.cwiseProduct(xp_);
+  reduce_gradient();
+}
+
+// a = Z^T tmp = tmp_N - K^T tmp_B.
+void ActiveSetBackend::reduce_gradient() {
+  const int nz = nz_, r = rank_;
+  for (int j = 0; j < nz; ++j) a_[j] = tmp_[nonbasic_[j]];
+  if (r > 0) {
+    for (int i = 0; i < r; ++i) ws_[i] = tmp_[basic_[i]];
+    a_.head(nz).noalias() -= K_.topLeftCorner(r, nz).transpose() * ws_.head(r);
+  }
+}
+
+// x = x_p + Z y spans the solutions of A x = b with the fixed variables (lb = ub) at their
+// value. A full-pivoting LU of the equality rows picks `rank` basic variables x_B; the free
+// non-basic ones x_N parametrize the rest: x_B = U11^-1 (c - U12 x_N), so
+// Z = [-U11^-1 U12; I] on (B, N). Cheaper than an orthonormal basis, and as good for a QP.
+bool ActiveSetBackend::eliminate_equalities(const QpProblem& p) {
+  for (int i = 0; i < n_; ++i) fixed_[i] = p.lb[i] == p.ub[i];
+  for (int i = 0; i < n_; ++i) yidx_[i] = -1;
+  for (int i = 0; i < n_; ++i) xfix_[i] = fixed_[i] ? p.lb[i] : 0.0;
+  int rank = 0;
+  if (n_eq_ > 0) {
+    // Equalities on the free variables: A_f x_f = b - A x_fix (fixed columns zeroed, so the
+    // matrix keeps its size and Eigen reallocates nothing).
+    beq_ = p.b;
+    beq_.noalias() -= p.A * xfix_;
+    Af_ = p.A;
+    for (int i = 0; i < n_; ++i) {
+      if (fixed_[i]) Af_.col(i).setZero();
+    }
+    double scale = 1.0;
+    for (int i = 0; i < n_eq_; ++i) scale = std::max(scale, std::abs(beq_[i]));
+    lu_.compute(Af_);
+    rank = static_cast<int>(lu_.rank());
+    const auto& LU = lu_.matrixLU();
+    const auto& rowp = lu_.permutationP().indices();
+    const auto& colq = lu_.permutationQ().indices();
+    // c = L^-1 P b (L unit lower triangular): P A Q = L U.
+    for (int i = 0; i < n_eq_; ++i) c_[rowp[i]] = beq_[i];
+    for (int i = 0; i < n_eq_; ++i) {
+      const int kmax = std::min(i, static_cast<int>(LU.cols()));
+      for (int k = 0; k < kmax; ++k) c_[i] -= LU(i, k) * c_[k];
+    }
+    for (int i = rank; i < n_eq_; ++i) {
+      if (std::abs(c_[i]) > 1e-7 * scale) return false;  // inconsistent equalities
+    }
+    // x_B = U11^-1 c_1 (back substitution), the particular solution with x_N = 0.
+    for (int i = rank - 1; i >= 0; --i) {
+      double s = c_[i];
+      for (int k = i + 1; k < rank; ++k) s -= LU(i, k) * w_[k];
+      w_[i] = s / LU(i, i);
+    }
+    xp_ = xfix_;
+    for (int i = 0; i < rank; ++i) xp_[colq[i]] += w_[i];
+    // Z: one column per free non-basic variable j: e_j - sum_B (U11^-1 U12[:, j]).
+    rank_ = rank;
+    for (int i = 0; i < rank; ++i) basic_[i] = colq[i];
+    nz_ = 0;
+    for (int jj = rank; jj < n_; ++jj) {
+      const int j = colq[jj];
+      if (fixed_[j]) continue;
+      auto z = Z_.col(nz_);
+      z.setZero();
+      z[j] = 1.0;
+      for (int i = rank - 1; i >= 0; --i) {
+        double s = LU(i, jj);
+        for (int k = i + 1; k < rank; ++k) s -= LU(i, k) * w_[k];
+        w_[i] = s / LU(i, i);
+      }
+      for (int i = 0; i < rank; ++i) {
+        z[colq[i]] = -w_[i];
+        K_(i, nz_) = w_[i];
+      }
+      nonbasic_[nz_] = j;
+      yidx_[j] = nz_;
+      ++nz_;
+    }
+  } else {
+    xp_ = xfix_;
+    rank_ = 0;
+    nz_ = 0;
+    for (int j = 0; j < n_; ++j) {
+      if (fixed_[j]) continue;
+      auto z = Z_.col(nz_);
+      z.setZero();
+      z[j] = 1.0;
+      yidx_[j] = nz_;
+      nonbasic_[nz_++] = j;
+    }
+  }
+  return true;
+}
+
+}  // namespace detail
+
+std::unique_ptr<QpBackend> make_active_set_backend(int n, int n_eq, int n_in, const QpSettings& s) {
+  return std::make_unique<detail::ActiveSetBackend>(n, n_eq, n_in, s);
+}
+
+}  // namespace legato

@@ -1,0 +1,191 @@
+// Legato's active-set back-end, part 2: the reduced problem's one-sided rows and the dual
+// active-set method of Goldfarb and Idnani (1983).
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <limits>
+
+#include "active_set.hpp"
+
+namespace legato::detail {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+// Row i of C, two-sided, as one-sided rows in y.
+void ActiveSetBackend::add_row(int i, double lo, double hi) {
+  const int nz = nz_;
+  const double cx = cx_[i];
+  const bool has_lo = lo > -kNoBound, has_hi = hi < kNoBound;
+  if (!has_lo && !has_hi) return;
+  const auto cz = CZ_.row(i).head(nz);
+  if (cz.squaredNorm() < 1e-24) {  // the row does not depend on y
+    if ((has_lo && lo - cx > 1e-9 * (1.0 + std::abs(lo))) ||
+        (has_hi && cx - hi > 1e-9 * (1.0 + std::abs(hi)))) {
+      infeasible_rows_ = true;
+    }
+    return;
+  }
+  if (has_lo) {
+    N_.row(m_).head(nz) = cz;
+    bn_[m_++] = lo - cx;
+  }
+  if (has_hi) {
+    N_.row(m_).head(nz) = -cz;
+    bn_[m_++] = cx - hi;
+  }
+}
+
+// Bound on variable i. A non-basic variable is one coordinate of y (x_i = xp_i + y_j): its
+// rows are kept as unit rows, whose slack and J^T n cost O(1) and O(nz) instead of O(nz) and
+// O(nz^2). A basic variable's row of Z is dense.
+void ActiveSetBackend::add_unit_row(int i, double lo, double hi) {
+  const int nz = nz_;
+  const bool has_lo = lo > -kNoBound, has_hi = hi < kNoBound;
+  const int j = yidx_[i];
+  if (j >= 0) {
+    if (has_lo) {
+      uj_[mu_] = j;
+      usg_[mu_] = 1.0;
+      bu_[mu_++] = lo - xp_[i];
+    }
+    if (has_hi) {
+      uj_[mu_] = j;
+      usg_[mu_] = -1.0;
+      bu_[mu_++] = xp_[i] - hi;
+    }
+    return;
+  }
+  if (has_lo) {
+    N_.row(m_).head(nz) = Z_.row(i).head(nz);
+    bn_[m_++] = lo - xp_[i];
+  }
+  if (has_hi) {
+    N_.row(m_).head(nz) = -Z_.row(i).head(nz);
+    bn_[m_++] = xp_[i] - hi;
+  }
+}
+
+QpStatus ActiveSetBackend::goldfarb_idnani(int nz) {
+  // G = L L^T in place (Eigen's LLT on a view allocates nothing), then J = L^-T.
+  Eigen::Ref<Matrix> G = G_.topLeftCorner(nz, nz);
+  Eigen::LLT<Eigen::Ref<Matrix>> llt(G);
+  if (llt.info() != Eigen::Success) return QpStatus::Failed;
+  // L^T J = I by columns, back substitution over contiguous columns of L (Eigen's blocked
+  // triangular solver costs several times more at these sizes).
+  const auto& L = G;
+  J_.topLeftCorner(nz, nz).setZero();
+  for (int c = 0; c < nz; ++c) {
+    double* x = &J_(0, c);
+    for (int i = c; i >= 0; --i) {
+      double s = (i == c) ? 1.0 : 0.0;
+      const double* li = &L(0, i);
+      for (int k = i + 1; k <= c; ++k) s -= li[k] * x[k];
+      x[i] = s / li[i];
+    }
+  }
+  // Unconstrained minimum y = -G^-1 a = -J J^T a.
+  tmp_.head(nz).noalias() = J_.topLeftCorner(nz, nz).transpose() * a_.head(nz);
+  y_.head(nz).noalias() = -J_.topLeftCorner(nz, nz) * tmp_.head(nz);
+  int q = 0;
+  const int m_all = m_ + mu_;
+  for (int i = 0; i < m_all; ++i) is_active_[i] = 0;
+  const int max_iter = settings_.max_iter;
+  auto Jq = [&]() { return J_.topLeftCorner(nz, nz); };
+
+  while (true) {
+    // Step 1: the most violated constraint.
+    int p = -1;
+    double worst = 0.0;
+    slack_.head(m_).noalias() = N_.topLeftCorner(m_, nz) * y_.head(nz);
+    slack_.head(m_) -= bn_.head(m_);
+    for (int k = 0; k < mu_; ++k) slack_[m_ + k] = usg_[k] * y_[uj_[k]] - bu_[k];
+    for (int i = 0; i < m_all; ++i) {
+      if (is_active_[i]) continue;
+      const double s = slack_[i];
+      if (s < -feas_tol(i) && s < worst) {
+        worst = s;
+        p = i;
+      }
+    }
+    if (p < 0) return QpStatus::Solved;
+    double u_p = 0.0;
+    // Step 2: move until p is satisfied (full step) or an active constraint must go.
+    while (true) {
+      if (++iterations_ > max_iter) return QpStatus::MaxIterations;
+      if (p < m_) {
+        d_.head(nz).noalias() = Jq().transpose() * N_.row(p).head(nz).transpose();
+      } else {
+        d_.head(nz) = usg_[p - m_] * J_.row(uj_[p - m_]).head(nz).transpose();
+      }
+      zdir_.head(nz).noalias() = J_.block(0, q, nz, nz - q) * d_.segment(q, nz - q);
+      for (int i = q - 1; i >= 0; --i) {  // r = R^-1 d_1
+        double s = d_[i];
+        for (int k = i + 1; k < q; ++k) s -= R_(i, k) * r_[k];
+        r_[i] = s / R_(i, i);
+      }
+      double t1 = kInf;
+      int l = -1;
+      for (int j = 0; j < q; ++j) {
+        if (r_[j] > 1e-14 && u_[j] / r_[j] < t1) {
+          t1 = u_[j] / r_[j];
+          l = j;
+        }
+      }
+      const double zn = row_dot(p, zdir_);
+      const double sp = row_dot(p, y_) - bound(p);
+      const double t2 = (zdir_.head(nz).squaredNorm() > 1e-28 && zn > 0.0) ? -sp / zn : kInf;
+      const double t = std::min(t1, t2);
+      if (t == kInf) {
+        // n_p depends on the active normals and no dual step helps: infeasible, unless the
+        // violation is at the level of the rounding left by the elimination (a degenerate
+        // vertex shared with a higher level); then p is set aside for this solve.
+        if (sp > -1e-6 * (1.0 + std::abs(bound(p)))) {
+          is_active_[p] = 2;
+          break;
+        }
+        return QpStatus::PrimalInfeasible;
+      }
+      for (int j = 0; j < q; ++j) u_[j] -= t * r_[j];
+      u_p += t;
+      if (t2 < kInf) y_.head(nz) += t * zdir_.head(nz);
+      if (t == t2) {
+        // Add p: rotate d's tail into d_q, so that J^T n_p = [R(:, q); 0]. (Givens: fewer
+        // instructions than one Householder reflection at these sizes, measured.)
+        for (int j = nz - 1; j > q; --j) {
+          double c, s, h;
+          givens(d_[j - 1], d_[j], c, s, h);
+          d_[j - 1] = h;
+          d_[j] = 0.0;
+          rotate_columns(nz, j - 1, j, c, s);
+        }
+        R_.col(q).head(q + 1) = d_.head(q + 1);
+        active_[q] = p;
+        u_[q] = u_p;
+        is_active_[p] = 1;
+        ++q;
+        break;
+      }
+      // Partial step: drop active constraint l and retriangularize R.
+      is_active_[active_[l]] = 0;
+      for (int j = l; j < q - 1; ++j) {
+        active_[j] = active_[j + 1];
+        u_[j] = u_[j + 1];
+        R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
+      }
+      --q;
+      for (int j = l; j < q; ++j) {
+        double c, s, h;
+        givens(R_(j, j), R_(j + 1, j), c, s, h);
+        for (int k = j; k < q; ++k) {
+          const double a = R_(j, k), b = R_(j + 1, k);
+          R_(j, k) = c * a + s * b;
+          R_(j + 1, k) = -s * a + c * b;
+        }
+        rotate_columns(nz, j, j + 1, c, s);
+      }
+    }
+  }
+}
+
+}  // namespace legato::detail

@@ -1,0 +1,26 @@
+#include "legato/wbc/constraints/torque_limits.hpp"
+
+#include "legato/core/checks.hpp"
+#include "legato/core/errors.hpp"
+
+namespace legato {
+
+TorqueLimitsConstraint::TorqueLimitsConstraint(const RobotModel& model, std::string name)
+    : Constraint(std::move(name), Type::Inequality, model.n_joints(), VariableLayout::of(model)) {
+  set_limits(model.joint_torque_limit());
+}
+
+void TorqueLimitsConstraint::set_limits(const Eigen::Ref<const Vector>& limits) {
+  detail::check_gain(limits, layout().nv - 6, "joint torque limits", true);
+  limits_ = limits;
+}
+
+void TorqueLimitsConstraint::update(const RobotModel& model, const ContactSet&) {
+  const int nv = layout().nv, n = nv - 6, nf = layout().n_feet;
+  C_.leftCols(nv) = model.mass_matrix().bottomRows(n);
+  C_.rightCols(3 * nf) = -model.feet_jacobian().rightCols(n).transpose();
+  lower_ = -limits_ - model.nonlinear_effects().tail(n);
+  upper_ = limits_ - model.nonlinear_effects().tail(n);
+}
+
+}  // namespace legato

@@ -1,0 +1,95 @@
+"""The `legato` command.
+
+    legato demo                      HyQ stands up and trots 10 s in MuJoCo; writes log + summary
+    legato run --robot hyq --gait trot --vx 0.3 --duration 20 [--viewer] [--commands FILE]
+    legato scenario NAME [--video]   one scenario: log, metrics, plots (and video) in runs/scenarios/
+    legato scenarios [--workers N]   every scenario and the terrain matrix, in parallel; results table
+    legato wbc-demo                  one whole-body solve per stack on HyQ standing
+    legato bench wbc|loop            benchmarks (medians and percentiles)
+    legato cmake-prefix              CMAKE_PREFIX_PATH for a C++ program using this installation
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+
+from legato.cli import run as run_cli
+from legato.cli import scenarios as scenarios_cli
+from legato.cli import tools
+from legato.cli.run import print_summary  # noqa: F401  (part of the CLI's API)
+
+
+def _stack(name: str) -> str:
+    from legato._core import UnknownNameError, parse_stack_kind
+
+    try:
+        return parse_stack_kind(name).name
+    except UnknownNameError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="legato", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="cmd", required=True)
+    d = sub.add_parser("demo", help="HyQ stands up and trots at 0.3 m/s in MuJoCo; writes the log and summary")
+    d.add_argument("--robot", default="hyq")
+    d.add_argument("--duration", type=float, default=10.0)
+    d.add_argument("--log", default="runs/demo.npz")
+    d.set_defaults(func=run_cli.demo_command)
+    r = sub.add_parser("run", help="closed-loop simulation: stand up, then walk on command")
+    r.add_argument("--robot", default="hyq", help="hyq, anymal_c or a profile .toml")
+    r.add_argument("--stack", default="S1", type=_stack, help="S1 (weighted) or S3 (strict priorities)")
+    r.add_argument("--backend", default="activeset")
+    r.add_argument("--gait", default="trot")
+    r.add_argument("--vx", type=float, default=0.0, help="forward velocity [m/s]")
+    r.add_argument("--vy", type=float, default=0.0, help="lateral velocity [m/s]")
+    r.add_argument("--yaw-rate", type=float, default=0.0, help="[rad/s]")
+    r.add_argument("--roll", type=float, default=0.0, help="base roll offset [rad]")
+    r.add_argument("--pitch", type=float, default=0.0, help="base pitch offset [rad]")
+    r.add_argument("--height", type=float, default=None, help="base height [m] (default: the profile's)")
+    r.add_argument("--duration", type=float, default=20.0, help="walking time [s], after the stand-up")
+    r.add_argument("--walk-start", type=float, default=3.0, help="when walking starts [s] (stand-up before)")
+    r.add_argument("--commands", help="command sequence file (.toml or .json; times after the walk start)")
+    r.add_argument("--seed", type=int, default=0)
+    r.add_argument("--noise", default="none", help="sensor noise: none or realistic")
+    r.add_argument("--start", default="lying", choices=["lying", "drop"])
+    r.add_argument("--log", help="log path: .npz (default runs/ROBOT_STACK_TIME.npz) or a folder for CSV")
+    r.add_argument("--viewer", action="store_true", help="MuJoCo's interactive viewer (needs a display)")
+    r.add_argument("--quiet", action="store_true")
+    r.set_defaults(func=run_cli.run_command)
+    sc = sub.add_parser("scenario", help="run one scenario (the paper's experiments as data)")
+    sc.add_argument("name", nargs="?", help="a scenario name, matrix/ROBOT-TERRAIN-STACK, or a .toml path")
+    sc.add_argument("--list", action="store_true")
+    sc.add_argument("--out", default="runs/scenarios")
+    sc.add_argument("--video", action="store_true", help="MP4 from MuJoCo's offscreen renderer")
+    sc.add_argument("--duration", type=float, help="shorten to this walking time [s]")
+    sc.add_argument("--stack", type=_stack)
+    sc.set_defaults(func=scenarios_cli.scenario_command)
+    ss = sub.add_parser("scenarios", help="every scenario and the terrain matrix in parallel; results table")
+    ss.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
+    ss.add_argument("--out", default="runs/scenarios")
+    ss.add_argument("--only", choices=["all", "named", "matrix"], default="all")
+    ss.add_argument("--duration", type=float, help="shorten every scenario to this walking time [s]")
+    ss.add_argument("--video", action="store_true")
+    ss.set_defaults(func=scenarios_cli.scenarios_command)
+    w = sub.add_parser("wbc-demo", help="HyQ standing: one WBC solve per stack")
+    w.add_argument("--robot", default="hyq")
+    w.set_defaults(func=tools.wbc_demo_command)
+    b = sub.add_parser("bench", help="benchmarks: wbc (one tick, random states) or loop (closed-loop real-time factor)")
+    b.add_argument("what", choices=["wbc", "loop"])
+    b.add_argument("--states", type=int, default=3000)
+    b.add_argument("--robot", default="hyq")
+    b.add_argument("--backend", nargs="+", default=["activeset"],
+                   help="QP back-ends to time, one after the other in this run (e.g. activeset proxqp)")
+    b.add_argument("--duration", type=float, default=20.0, help="loop: walking time per run [s]")
+    b.add_argument("--stacks", nargs="+", default=["S1", "S3"])
+    b.add_argument("--repeats", type=int, default=3)
+    b.set_defaults(func=tools.bench_command)
+    c = sub.add_parser("cmake-prefix", help="CMAKE_PREFIX_PATH for a C++ program using legato::legato_core")
+    c.set_defaults(func=tools.cmake_prefix_command)
+    args = p.parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,140 @@
+"""`legato run` and `legato demo`: a closed-loop simulation, headless or in MuJoCo's viewer."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+
+def noise_model(name: str):
+    from legato.sim.runner import SensorNoise
+
+    if name == "none":
+        return SensorNoise()
+    if name == "realistic":
+        return SensorNoise.realistic()
+    raise SystemExit(f"--noise must be 'none' or 'realistic', got {name!r}")
+
+
+def print_summary(log, out=None) -> None:
+    out = out or sys.stdout
+    s = log.summary
+    mv, mc = s["mean_velocity"], s["mean_command"]
+    lines = [
+        f"== {log.robot}, stack {log.stack}: {s['duration_walking_s']:.1f} s walking",
+        f"  distance           {s['distance_m']:.2f} m  (displacement x {s['displacement_xy_m'][0]:+.2f}, y {s['displacement_xy_m'][1]:+.2f} m)",
+        f"  mean velocity      vx {mv['vx']:+.3f} m/s  vy {mv['vy']:+.3f} m/s  yaw rate {mv['yaw_rate']:+.3f} rad/s",
+        f"  mean command       vx {mc['vx']:+.3f} m/s  vy {mc['vy']:+.3f} m/s  yaw rate {mc['yaw_rate']:+.3f} rad/s",
+        f"  roll error         mean |e| {s['roll_error_rad']['mean_abs']:.4f} rad, max {s['roll_error_rad']['max_abs']:.4f} rad",
+        f"  pitch error        mean |e| {s['pitch_error_rad']['mean_abs']:.4f} rad, max {s['pitch_error_rad']['max_abs']:.4f} rad",
+        f"  height error       mean {s['height_error_m']['mean']:+.4f} m, max |e| {s['height_error_m']['max_abs']:.4f} m",
+        f"  falls              {'YES' if s['fell'] else 'none'} (non-foot contact ticks {s['non_foot_contact_ticks']})",
+        f"  touch-downs        {s['touchdowns']} ({s['late_touchdowns']} ended by the timeout)",
+        f"  controller / tick  median {s['controller_us']['median']:.1f} us, p99 {s['controller_us']['p99']:.1f} us, max {s['controller_us']['max']:.0f} us",
+        f"  WBC                {s['wbc_degraded_ticks']} degraded, {s['wbc_failed_ticks']} failed ticks; {s['saturated_ticks']} ticks with a torque clipped",
+        f"  wall time          {s['wall_s']:.1f} s (real-time factor {s['real_time_factor']:.1f})",
+    ]
+    print("\n".join(lines), file=out)
+
+
+def run_command(args) -> int:
+    from legato.locomotion import make_locomotion
+    from legato.sim.runner import CommandPoint, CommandSchedule, Simulation, load_commands
+
+    if args.commands:
+        schedule = load_commands(args.commands)
+    else:
+        schedule = CommandSchedule([CommandPoint(t=0.0, vx=args.vx, vy=args.vy, yaw_rate=args.yaw_rate,
+                                                 roll=args.roll, pitch=args.pitch, height=args.height,
+                                                 gait=args.gait, walk=True)])
+    if args.viewer:
+        if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            print("legato run --viewer: no display (DISPLAY and WAYLAND_DISPLAY are unset); "
+                  "run headless without --viewer", file=sys.stderr)
+            return 2
+    controller = make_locomotion(args.robot, stack=args.stack, backend=args.backend)
+    sim = Simulation(args.robot, controller, seed=args.seed, noise=noise_model(args.noise), start=args.start)
+    quiet = args.quiet
+
+    def progress(t, total):
+        if not quiet and t > 0 and abs(t - round(t)) < 1e-9 and int(round(t)) % 5 == 0:
+            x, y, z = sim.data.qpos[:3]
+            print(f"  t {t:5.1f} / {total:.1f} s   base x {x:+6.2f} y {y:+6.2f} z {z:5.3f} m   "
+                  f"mode {sim.ctrl.mode.name.lower()}", flush=True)
+
+    if args.viewer:
+        return _run_viewer(sim, schedule, args)
+    if not quiet:
+        print(f"legato run: {sim.robot}, stack {sim.stack}, {args.duration:.1f} s walking after a "
+              f"{args.walk_start:.1f} s stand-up, seed {args.seed}", flush=True)
+    log = sim.run(args.duration, schedule, walk_start=args.walk_start, progress=progress)
+    print_summary(log)
+    out = Path(args.log) if args.log else Path("runs") / f"{sim.robot}_{sim.stack}_{int(time.time())}.npz"
+    path = log.save(out)
+    if out.suffix == ".npz":
+        out.with_suffix(".json").write_text(json.dumps(log.summary, indent=2))
+    print(f"  log                {path}  (format: README, 'Run logs')")
+    return 1 if log.summary["fell"] else 0
+
+
+def _run_viewer(sim, schedule, args) -> int:  # pragma: no cover - needs a display
+    """Interactive: MuJoCo's viewer, real time; arrows set vx / vy, ',' '.' the yaw rate,
+    space stops, 't' / 'c' trot / crawl."""
+    import mujoco.viewer
+
+    from legato.locomotion import command
+
+    # The key callback runs on the viewer's thread and only edits this dict; the simulation
+    # loop applies it (the viewer keeps its callback until exit: it must not hold the robot).
+    state = {"vx": args.vx, "vy": args.vy, "wz": args.yaw_rate, "gait": None, "changed": False}
+
+    def key(keycode):
+        step = 0.05
+        moves = {265: ("vx", step), 264: ("vx", -step), 263: ("vy", step), 262: ("vy", -step),
+                 ord(","): ("wz", 0.1), ord("."): ("wz", -0.1)}
+        if keycode in moves:
+            name, delta = moves[keycode]
+            state[name] += delta
+        elif keycode == ord(" "):
+            state.update(vx=0.0, vy=0.0, wz=0.0)
+        elif keycode in (ord("T"), ord("t")):
+            state["gait"] = "trot"
+        elif keycode in (ord("C"), ord("c")):
+            state["gait"] = "crawl"
+        state["changed"] = True
+
+    with mujoco.viewer.launch_passive(sim.model, sim.data, key_callback=key) as v:
+        wall0 = time.perf_counter()
+
+        def sync(s, k):
+            if state["changed"]:
+                state["changed"] = False
+                s.ctrl.set_command(command(state["vx"], state["vy"], state["wz"]))
+                if state["gait"]:
+                    s.ctrl.set_gait(state["gait"])
+                    state["gait"] = None
+            if k % 16 == 0:
+                v.sync()
+                lag = k * s.dt - (time.perf_counter() - wall0)
+                if lag > 0:
+                    time.sleep(lag)
+            if not v.is_running():
+                raise KeyboardInterrupt
+
+        try:
+            sim.run(args.duration, schedule, walk_start=args.walk_start, log=False, viewer=sync)
+        except KeyboardInterrupt:
+            pass
+    return 0
+
+
+def demo_command(args) -> int:
+    ns = argparse.Namespace(robot=args.robot, stack="S1", backend="activeset", seed=0, noise="none",
+                            start="lying", gait="trot", vx=0.3, vy=0.0, yaw_rate=0.0, roll=0.0, pitch=0.0,
+                            height=None, duration=args.duration, walk_start=3.0, commands=None,
+                            viewer=False, quiet=False, log=args.log)
+    return run_command(ns)

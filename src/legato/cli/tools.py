@@ -1,0 +1,46 @@
+"""`legato wbc-demo`, `legato bench` and `legato cmake-prefix`."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def wbc_demo_command(args) -> int:
+    import legato
+
+    for stack in ("S3", "S1"):
+        ctrl = legato.make_controller(args.robot, stack=stack)
+        q = ctrl.profile.nominal_posture
+        for _ in range(5):
+            status = ctrl.wbc.update(np.array([0.0, 0.0, 0.0, 1.0]), np.zeros(3), q, np.zeros(q.size))
+        F = ctrl.wbc.contact_forces.reshape(-1, 3)
+        t = ctrl.wbc.timings
+        print(f"== {ctrl.profile.name} standing, stack {stack}: {ctrl.wbc.stack.describe()}")
+        print(f"status: {status.name}; weight {ctrl.model.total_mass * ctrl.model.gravity:.1f} N, "
+              f"sum of vertical forces {F[:, 2].sum():.1f} N")
+        for name, f in zip(ctrl.model.foot_names, F, strict=True):
+            print(f"  {name:10s} force [N]  {f[0]:8.2f} {f[1]:8.2f} {f[2]:8.2f}")
+        print("  torques [N m] " + " ".join(f"{x:.1f}" for x in ctrl.wbc.torques))
+        print(f"  time: model {t.model_update_us:.1f} us, tasks+build {t.tasks_us + t.qp_build_us:.1f} us, "
+              f"solve {t.qp_solve_us:.1f} us, total {t.total_us:.1f} us")
+    return 0
+
+
+def bench_command(args) -> int:
+    if args.what == "wbc":
+        from legato.bench import bench_wbc, print_bench
+
+        for backend in args.backend:
+            print_bench(bench_wbc(args.states, robot=args.robot, backend=backend))
+        return 0
+    from legato.bench import bench_loop
+
+    bench_loop(robot=args.robot, duration=args.duration, stacks=args.stacks, repeats=args.repeats)
+    return 0
+
+
+def cmake_prefix_command(args) -> int:
+    import legato
+
+    print(legato.cmake_prefix_path())
+    return 0

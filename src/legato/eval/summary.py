@@ -1,0 +1,71 @@
+"""The run's summary: motion against command over the walking phase, from ground truth, and
+the controller's own counters. What `legato run` prints and summary.json holds."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from legato._core import LocomotionMode, TickStatus
+from legato.eval.metrics import base_velocity_horizontal, quat_wxyz_to_rpy, support_height
+
+__all__ = ["summarize", "FALL_TILT_RAD"]
+
+#: A fall: roll or pitch beyond this [rad], or the trunk touching the ground (issue 4's definition).
+FALL_TILT_RAD = 1.0
+
+
+def _stats(x) -> dict:
+    return {"mean": float(np.mean(x)), "mean_abs": float(np.mean(np.abs(x))), "max_abs": float(np.max(np.abs(x)))}
+
+
+def summarize(t, arrays, columns, walk_start, dt, ctrl_times, wall, stats) -> dict:
+    """The summary of a logged run. `stats` holds the controller's counters (touchdowns,
+    late_touchdowns, saturated_ticks) at the end of the run."""
+    qpos, qvel, cmd = arrays["qpos"], arrays["qvel"], arrays["command"]
+    c = arrays["controller"]
+    col = columns["controller"].index
+    mode, status = c[:, col("mode")], c[:, col("wbc_status")]
+    rpy = quat_wxyz_to_rpy(qpos[:, 3:7])
+    walk = t >= walk_start
+    # Skip the first second of walking: the command ramps in and the first steps start.
+    steady = t >= walk_start + min(1.0, 0.25 * (t[-1] - walk_start))
+    vx_h, vy_h, wz = base_velocity_horizontal(qpos, qvel)
+    i0 = np.argmax(walk)
+    disp = qpos[-1, :2] - qpos[i0, :2]
+    ref_r, ref_p = c[:, col("roll_reference")], c[:, col("pitch_reference")]
+    non_foot, trunk = arrays["non_foot_contacts"][:, 0], arrays["non_foot_contacts"][:, 1]
+    tipped = (np.abs(rpy[:, 0]) > FALL_TILT_RAD) | (np.abs(rpy[:, 1]) > FALL_TILT_RAD)
+    fall_ticks = np.nonzero((tipped | (trunk > 0)) & walk)[0]
+    falls = fall_ticks.size > 0
+    stood = np.isin(mode, [LocomotionMode.STANDING.value, LocomotionMode.WALKING.value])
+    active = mode != LocomotionMode.IDLE.value
+    height_err = support_height(arrays) - c[:, col("height_reference")]
+    height_err = np.where(np.isfinite(height_err), height_err, 0.0)
+    mean_cmd = cmd[steady].mean(axis=0)
+    return {
+        "duration_walking_s": float(t[-1] - walk_start + dt),
+        "distance_m": float(np.linalg.norm(disp)),
+        "displacement_xy_m": [float(disp[0]), float(disp[1])],
+        "mean_velocity": {"vx": float(vx_h[steady].mean()), "vy": float(vy_h[steady].mean()),
+                          "yaw_rate": float(wz[steady].mean())},
+        "mean_command": {"vx": float(mean_cmd[0]), "vy": float(mean_cmd[1]), "yaw_rate": float(mean_cmd[2])},
+        "roll_error_rad": _stats(rpy[steady, 0] - ref_r[steady]),
+        "pitch_error_rad": _stats(rpy[steady, 1] - ref_p[steady]),
+        "max_abs_roll_rad": float(np.abs(rpy[walk, 0]).max()),
+        "max_abs_pitch_rad": float(np.abs(rpy[walk, 1]).max()),
+        "height_error_m": _stats(height_err[steady]),
+        "fell": bool(falls),
+        "fall_time_s": float(t[fall_ticks[0]] - walk_start) if falls else None,
+        "non_foot_contact_ticks": int((non_foot[walk] > 0).sum()),
+        "trunk_contact_ticks": int((trunk[walk] > 0).sum()),
+        "stood_up": bool(stood[walk].all()),
+        "late_touchdowns": int(stats["late_touchdowns"]),
+        "touchdowns": int(stats["touchdowns"]),
+        "saturated_ticks": int(stats["saturated_ticks"]),
+        "wbc_failed_ticks": int(((status == TickStatus.FAILED.value) & active).sum()),
+        "wbc_degraded_ticks": int(((status == TickStatus.DEGRADED.value) & active).sum()),
+        "controller_us": {"median": float(np.median(ctrl_times[walk])), "p99": float(np.percentile(ctrl_times[walk], 99)),
+                          "max": float(ctrl_times[walk].max())},
+        "wall_s": float(wall),
+        "real_time_factor": float((t[-1] + dt) / wall),
+    }

@@ -1,0 +1,263 @@
+"""Scenarios: the paper's experiments as data, run with one command, with metrics, plots, video.
+
+A scenario is a TOML file (``src/legato/scenarios/*.toml``, beside this module, or any path): robot, stack, terrain
+(kind, seed, parameters), controller parameter overrides, a timed command sequence, a duration,
+disturbances (external wrenches on the trunk) and options (``table3``: print the paper's Table 3
+beside ours). The matrix (`matrix_scenarios`) is every terrain for both robots and both stacks.
+
+    legato scenario hyq-rough-omni --video      # one, into runs/scenarios/hyq-rough-omni/
+    legato scenarios --workers 2                # all named scenarios and the matrix, in parallel
+"""
+from __future__ import annotations
+
+import copy
+import dataclasses
+import json
+import platform
+import sys
+import time
+from pathlib import Path
+
+import tomllib
+
+from legato._core import parse_stack_kind
+from legato.errors import InvalidParameterError, UnknownNameError
+
+__all__ = ["Scenario", "available_scenarios", "load_scenario", "matrix_scenarios", "run_scenario",
+           "run_many", "results_markdown"]
+
+_HERE = Path(__file__).parent
+_KEYS = {"name", "description", "robot", "stack", "duration", "walk_start", "seed", "terrain", "controller",
+         "command", "disturbance", "table3", "noise"}
+
+
+@dataclasses.dataclass
+class Scenario:
+    name: str
+    robot: str = "hyq"
+    stack: str = "S1"
+    duration: float = 20.0
+    walk_start: float = 3.0
+    seed: int = 0
+    terrain: dict = dataclasses.field(default_factory=lambda: {"kind": "flat"})
+    controller: dict = dataclasses.field(default_factory=dict)
+    command: list = dataclasses.field(default_factory=list)
+    disturbance: list = dataclasses.field(default_factory=list)
+    table3: bool = False
+    noise: str = "none"
+    description: str = ""
+
+    @classmethod
+    def from_dict(cls, d: dict, source: str = "scenario") -> Scenario:
+        unknown = set(d) - _KEYS
+        if unknown:
+            raise UnknownNameError(f"{source}: unknown keys {sorted(unknown)}; known keys are {sorted(_KEYS)}")
+        if "name" not in d:
+            raise InvalidParameterError(f"{source}: a scenario needs a name")
+        s = cls(**copy.deepcopy(d))
+        if not (s.duration > 0):
+            raise InvalidParameterError(f"{source}: duration must be > 0 s, got {s.duration}")
+        try:
+            s.stack = parse_stack_kind(str(s.stack)).name
+        except UnknownNameError as exc:
+            raise UnknownNameError(f"{source}: {exc}") from None
+        return s
+
+    def to_toml(self) -> str:
+        """The scenario as TOML (written into each run directory)."""
+        lines = []
+        for key in ("name", "description", "robot", "stack", "duration", "walk_start", "seed", "table3", "noise"):
+            lines.append(f"{key} = {_toml_value(getattr(self, key))}")
+        lines.append("\n[terrain]")
+        lines += [f"{k} = {_toml_value(v)}" for k, v in self.terrain.items() if not isinstance(v, dict)]
+        for k, v in self.terrain.items():
+            if isinstance(v, dict):
+                lines.append(f"\n[terrain.{k}]")
+                lines += [f"{kk} = {_toml_value(vv)}" for kk, vv in v.items()]
+        if self.controller:
+            lines.append("\n[controller]")
+            lines += [f"{k} = {_toml_value(v)}" for k, v in self.controller.items()]
+        for table, rows in (("command", self.command), ("disturbance", self.disturbance)):
+            for row in rows:
+                lines.append(f"\n[[{table}]]")
+                lines += [f"{k} = {_toml_value(v)}" for k, v in row.items()]
+        return "\n".join(lines) + "\n"
+
+    def shortened(self, duration: float) -> Scenario:
+        s = copy.deepcopy(self)
+        s.duration = min(self.duration, duration)
+        return s
+
+
+def _toml_value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, str):
+        return json.dumps(v)
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    return repr(float(v)) if isinstance(v, float) else str(v)
+
+
+def available_scenarios() -> list[str]:
+    return sorted(p.stem for p in _HERE.glob("*.toml"))
+
+
+def load_scenario(name_or_path: str | Path) -> Scenario:
+    """A named scenario, a scenario file, or a matrix entry ("matrix/hyq-blocks-S3")."""
+    text = str(name_or_path)
+    if text.startswith("matrix/"):
+        for s in matrix_scenarios():
+            if s.name == text:
+                return s
+        raise UnknownNameError(f"unknown matrix scenario {text!r}; e.g. {matrix_scenarios()[0].name!r}")
+    path = Path(name_or_path)
+    if path.suffix != ".toml":
+        path = _HERE / f"{text}.toml"
+    if not path.is_file():
+        raise UnknownNameError(f"unknown scenario {text!r}; scenarios are {available_scenarios()} and "
+                               "matrix/ROBOT-TERRAIN-STACK (or give a .toml path)")
+    return Scenario.from_dict(tomllib.loads(path.read_text()), path.name)
+
+
+#: The matrix's walking: a trot at 0.2 m/s straight ahead (over the terrain's features).
+_MATRIX_COMMANDS = [{"t": 0.0, "gait": "trot", "walk": True, "vx": 0.2}]
+
+
+def matrix_scenarios(duration: float = 15.0) -> list[Scenario]:
+    """Every terrain for both robots and both stacks (issue 4, item 6)."""
+    from legato.robots import load_profile
+    from legato.sim.terrain import TERRAINS
+
+    out = []
+    for robot in ("hyq", "anymal_c"):
+        hs = float(load_profile(robot).locomotion.get("step_height", 0.1))
+        for terrain in TERRAINS:
+            controller = {}
+            # Higher steps where there are edges to clear; the terrain inclination estimate
+            # (Sec. 4.6) where the ground tilts on average (slope, stairs).
+            if terrain in ("blocks", "steps", "rough"):
+                controller = {"step_height": round(1.3 * hs, 3), "reach_depth": round(1.3 * hs, 3)}
+            if terrain in ("slope", "steps"):
+                controller["terrain_estimation"] = True
+            for stack in ("S1", "S3"):
+                out.append(Scenario(name=f"matrix/{robot}-{terrain}-{stack}", robot=robot, stack=stack,
+                                    duration=duration, terrain={"kind": terrain, "seed": 0}, controller=controller,
+                                    command=copy.deepcopy(_MATRIX_COMMANDS),
+                                    description=f"{robot}, {terrain}, {stack}: trot at 0.2 m/s"))
+    return out
+
+
+def _versions() -> dict:
+    from importlib.metadata import version
+
+    v = {"python": sys.version.split()[0], "platform": platform.platform()}
+    for pkg in ("legato", "mujoco", "pin", "proxsuite", "numpy", "example-robot-data"):
+        try:
+            v[pkg] = version(pkg)
+        except Exception:  # pragma: no cover
+            v[pkg] = "unknown"
+    return v
+
+
+def run_scenario(scenario: Scenario | str, out_dir: str | Path | None = "runs/scenarios", video: bool = False,
+                 plots: bool = True, save_log: bool = True) -> dict:
+    """Runs a scenario; writes its run directory (log, metrics, plots, video, the scenario file and
+    the software versions) when `out_dir` is given. Returns the metrics."""
+    from legato.eval.metrics import compute_metrics, table3_markdown
+    from legato.locomotion import make_locomotion
+    from legato.sim.runner import CommandPoint, CommandSchedule, Disturbance, SensorNoise, Simulation
+    from legato.sim.terrain import Terrain
+
+    sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+    terrain = Terrain.from_dict(sc.terrain)
+    noise = SensorNoise.realistic() if sc.noise == "realistic" else SensorNoise()
+    controller = make_locomotion(sc.robot, stack=sc.stack, **sc.controller)
+    sim = Simulation(sc.robot, controller, seed=sc.seed, noise=noise, terrain=terrain)
+    points = [CommandPoint(**c) for c in sc.command]
+    pushes = [Disturbance(**d) for d in sc.disturbance]
+    run_dir = None
+    recorder = None
+    if out_dir is not None:
+        run_dir = Path(out_dir) / sc.name.replace("/", "_")
+        run_dir.mkdir(parents=True, exist_ok=True)
+        (run_dir / "scenario.toml").write_text(sc.to_toml())
+        (run_dir / "versions.json").write_text(json.dumps(_versions(), indent=2))
+        if video:
+            from legato.sim.video import VideoRecorder
+
+            recorder = VideoRecorder(sim, run_dir / "video.mp4")
+    t0 = time.perf_counter()
+    try:
+        log = sim.run(sc.duration, CommandSchedule(points), walk_start=sc.walk_start, viewer=recorder,
+                      disturbances=pushes)
+    finally:
+        if recorder is not None:
+            recorder.close()
+    metrics = compute_metrics(log)
+    metrics.update(scenario=sc.name, robot=sc.robot, stack=sc.stack, terrain=terrain.kind,
+                   wall_s=time.perf_counter() - t0)
+    if run_dir is not None:
+        (run_dir / "metrics.json").write_text(json.dumps(metrics, indent=2))
+        (run_dir / "summary.json").write_text(json.dumps(log.summary, indent=2))
+        if save_log:
+            log.save(run_dir / "log.npz")
+        if plots:
+            from legato.eval.plots import plot_contacts, plot_tracking
+
+            plot_tracking(log, run_dir / "tracking.png", title=f"{sc.name}: references (dashed) and ground truth")
+            plot_contacts(log, run_dir / "contacts.png", title=f"{sc.name}: contact forces and gait phases")
+        if sc.table3:
+            (run_dir / "table3.md").write_text(table3_markdown(metrics) + "\n")
+        metrics["run_dir"] = str(run_dir)
+    return metrics
+
+
+def _worker(args):
+    sc, out_dir, video = args
+    try:
+        return run_scenario(sc, out_dir, video=video)
+    except Exception as exc:  # a scenario that crashes is reported, the others go on
+        return {"scenario": sc.name, "robot": sc.robot, "stack": sc.stack, "terrain": sc.terrain.get("kind"),
+                "error": f"{type(exc).__name__}: {exc}"}
+
+
+def run_many(scenarios: list[Scenario], out_dir="runs/scenarios", workers: int | None = None, video=False,
+             progress=True) -> list[dict]:
+    """Runs scenarios in parallel worker processes (all cores by default), with a progress bar."""
+    import multiprocessing as mp
+    import os
+
+    workers = workers or os.cpu_count() or 1
+    jobs = [(s, out_dir, video) for s in scenarios]
+    results = []
+    t0 = time.perf_counter()
+    ctx = mp.get_context("spawn" if sys.platform == "darwin" else "fork")
+    with ctx.Pool(workers) as pool:
+        for i, r in enumerate(pool.imap_unordered(_worker, jobs), 1):
+            results.append(r)
+            if progress:
+                n = len(jobs)
+                bar = "#" * int(30 * i / n)
+                status = "ERROR" if "error" in r else ("FELL" if r.get("falls") else "ok")
+                print(f"\r[{bar:<30}] {i}/{n}  {time.perf_counter() - t0:6.1f} s  {r['scenario']} {status}".ljust(100),
+                      end="\n" if i == n else "", flush=True)
+    order = {s.name: i for i, s in enumerate(scenarios)}
+    results.sort(key=lambda r: order[r["scenario"]])
+    return results
+
+
+def results_markdown(results: list[dict]) -> str:
+    """The results table: one row per scenario."""
+    lines = ["| scenario | robot | terrain | stack | distance [m] | vx err [m/s] | roll err [rad] | pitch err [rad] "
+             "| height err [m] | falls | ctrl median [µs] | RTF |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in results:
+        if "error" in r:
+            lines.append(f"| {r['scenario']} | {r['robot']} | {r['terrain']} | {r['stack']} | error: {r['error']} |||||||")
+            continue
+        lines.append(
+            f"| {r['scenario']} | {r['robot']} | {r['terrain']} | {r['stack']} | {r['distance_m']:.2f} | "
+            f"{r['velocity_error']['vx']:.3f} | {r['roll']['mean']:.4f} | {r['pitch']['mean']:.4f} | "
+            f"{r['height']['mean']:.4f} | {r['falls']} | {r['controller_us']['median']:.1f} | {r['real_time_factor']:.1f} |")
+    return "\n".join(lines)

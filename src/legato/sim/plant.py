@@ -1,0 +1,188 @@
+"""The simulated robot, apart from any controller: its MuJoCo model on a terrain, its sensors
+(with noise), the disturbances applied to it, and the ground truth that only evaluation reads.
+
+A :class:`Plant` knows nothing of the controller: ``read_sensors()`` gives what a real robot
+measures, ``apply_torques(tau)`` and ``step()`` move it. This is the seam that actuation delay,
+payload, friction and a real-robot bridge plug into.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import mujoco
+import numpy as np
+
+from legato.errors import InvalidParameterError
+from legato.robots import RobotProfile
+from legato.sim.sensors import SensorNoise, Sensors
+from legato.sim.terrain import Terrain
+from legato.sim.urdf_to_mjspec import RobotSimModel, SimModelOptions, build_model
+
+__all__ = ["Disturbance", "Plant", "START_POSES"]
+
+#: How a run starts: lying on the ground (legs folded, the profile's rest posture) or dropped
+#: from 15 cm in the nominal posture.
+START_POSES = ("lying", "drop")
+
+
+@dataclasses.dataclass
+class Disturbance:
+    """An external wrench on the trunk (at its centre of mass, in W) from `t` [s after the walk
+    start] for `duration` seconds."""
+
+    t: float
+    duration: float
+    force: tuple = (0.0, 0.0, 0.0)   #: [N]
+    torque: tuple = (0.0, 0.0, 0.0)  #: [N m]
+
+
+class Plant:
+    """A robot profile's MuJoCo model on a terrain, with sensors and disturbances, at 1 kHz."""
+
+    def __init__(self, profile: RobotProfile, joint_names: list[str], terrain: Terrain | dict | None = None,
+                 start: str = "lying", seed: int = 0, noise: SensorNoise | None = None,
+                 options: SimModelOptions | None = None, spec_hook=None):
+        if start not in START_POSES:
+            raise InvalidParameterError(f"start must be one of {list(START_POSES)}, got {start!r}")
+        self.profile = profile
+        self.joint_names = list(joint_names)
+        self.terrain = terrain if isinstance(terrain, Terrain) else Terrain.from_dict(terrain)
+        self.start = start
+        self.seed = int(seed)
+        self.rng = np.random.default_rng(self.seed)
+        opts = options or SimModelOptions(armature=float(profile.locomotion.get("armature", 0.0)))
+        self.sim: RobotSimModel = build_model(profile.urdf, self.joint_names, profile.feet, opts,
+                                              spec_hook=self._hook(spec_hook))
+        self.model = self.sim.model
+        self.data = mujoco.MjData(self.model)
+        self.dt = float(self.model.opt.timestep)
+        self.n = len(self.joint_names)
+        self.nf = len(profile.feet)
+        self.root_body = self.sim.root_body
+        self.sensors = Sensors(self.sim.sensor_slices, self.n, noise, self.rng)
+        m = self.model
+        self._contact_adr = np.array([[a, a + 1, a + 2] for a in (
+            m.sensor_adr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_contact")] for f in profile.feet)])
+        robot = [g for g in range(m.ngeom) if m.geom_contype[g] == 1 and m.geom_conaffinity[g] == 0]
+        self._non_foot_geoms = np.array(sorted(set(robot) - set(self.sim.foot_geoms)), dtype=int)
+        self._root_geoms = np.array([g for g in self._non_foot_geoms if m.geom_bodyid[g] == self.root_body], dtype=int)
+        self.foot_radius = float(max(m.geom_size[g][0] for g in self.sim.foot_geoms))
+        self._foot_zone = 2.0 * self.foot_radius + 0.01
+        self._foot_sites = np.array(self.sim.foot_sites)
+        #: qpos and qvel indices in the model's order: base (7 / 6), then the joints in
+        #: `joint_names` order (MuJoCo's own joint order may differ, e.g. HyQ's LH and RF).
+        self.qpos_order = np.r_[np.arange(7), self.sim.qpos_joints]
+        self.qvel_order = np.r_[np.arange(6), self.sim.qvel_joints]
+        self.place()
+
+    # ------------------------------------------------------------------ set-up
+    def _hook(self, user_hook):
+        def hook(spec):
+            for f in self.profile.feet:
+                s = spec.add_sensor(name=f"{f}_contact", type=mujoco.mjtSensor.mjSENS_CONTACT,
+                                    objtype=mujoco.mjtObj.mjOBJ_GEOM, objname=f"{f}_geom")
+                s.intprm = [2, 3, 1]  # data = force, reduce = netforce (global frame), one result
+            self.terrain.add_to(spec)
+            if user_hook is not None:
+                user_hook(spec)
+        return hook
+
+    def place(self) -> None:
+        """Resets the state to the start pose, just touching the ground (lying) or 15 cm above it."""
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        p = self.profile
+        lying = self.start == "lying"
+        posture = p.rest_posture if lying and p.rest_posture is not None else p.nominal_posture
+        d.qpos[3:7] = [1, 0, 0, 0]
+        d.qpos[self.sim.qpos_joints] = posture
+        d.qpos[2] = 0.0
+        mujoco.mj_kinematics(m, d)
+        lowest = min(d.site_xpos[s][2] - m.geom_size[g][0] for s, g in zip(self.sim.foot_sites, self.sim.foot_geoms, strict=True))
+        d.qpos[2] = -lowest + (0.001 if lying else 0.15)
+        mujoco.mj_forward(m, d)
+        # Lying: the trunk or the legs may reach lower than the feet; lift until nothing penetrates.
+        for _ in range(20):
+            dist = d.contact.dist[: d.ncon]
+            if d.ncon == 0 or dist.min() >= 0.0:
+                break
+            d.qpos[2] += -dist.min() + 1e-4
+            mujoco.mj_forward(m, d)
+
+    # ------------------------------------------------------------------ the seam
+    def read_sensors(self) -> tuple:
+        """(quat xyzw, gyro, q, dq, tau): views of one buffer, rewritten at each call."""
+        self.sensors.read(self.data.sensordata)
+        return self.sensors.views
+
+    def apply_torques(self, tau) -> None:
+        self.data.ctrl[:] = tau
+
+    def apply_wrench(self, force, torque) -> None:
+        """Adds an external wrench on the trunk (W, at its centre of mass) [N], [N m]."""
+        self.data.xfrc_applied[self.root_body, :3] += force
+        self.data.xfrc_applied[self.root_body, 3:] += torque
+
+    def step(self) -> None:
+        mujoco.mj_step(self.model, self.data)
+
+    # ------------------------------------------------------------------ ground truth
+    def contact_forces(self) -> np.ndarray:
+        """Contact force on each foot from MuJoCo, in W [N] (nf x 3)."""
+        return -self.data.sensordata[self._contact_adr]
+
+    def feet_positions(self) -> np.ndarray:
+        """Foot positions in W [m] (nf x 3)."""
+        return self.data.site_xpos[self._foot_sites]
+
+    def qpos(self) -> np.ndarray:
+        """Base position, quaternion (w, x, y, z), then the joints in the model's order."""
+        return self.data.qpos[self.qpos_order]
+
+    def qvel(self) -> np.ndarray:
+        """Base linear velocity (W), angular velocity (base frame), joints in the model's order."""
+        return self.data.qvel[self.qvel_order]
+
+    def trunk_contacts(self) -> int:
+        """How many contacts the trunk (the root body's geoms) has with the world."""
+        d = self.data
+        if d.ncon == 0:
+            return 0
+        return int(np.isin(d.contact.geom[: d.ncon], self._root_geoms).any(axis=1).sum())
+
+    def non_foot_contacts(self) -> int:
+        """How many of the robot's contacts with the world involve something other than a foot."""
+        d = self.data
+        if d.ncon == 0:
+            return 0
+        geoms = d.contact.geom[: d.ncon]
+        other = np.isin(geoms, self._non_foot_geoms).any(axis=1)
+        if not other.any():
+            return 0
+        # A leg's own geometry right at the foot (HyQ's shank cylinder ends at the foot sphere's
+        # centre) touches when the sphere sinks a few mm into the soft contact: that is the foot.
+        pos = d.contact.pos[: d.ncon][other]
+        feet = d.site_xpos[self._foot_sites]
+        dist = np.linalg.norm(pos[:, None, :] - feet[None, :, :], axis=2).min(axis=1)
+        return int((dist > self._foot_zone).sum())
+
+
+class DisturbanceSchedule:
+    """Applies and releases disturbances at their ticks (times relative to the walk start)."""
+
+    def __init__(self, disturbances, walk_start: float, dt: float):
+        events = []
+        for d in disturbances or []:
+            force, torque = np.asarray(d.force, float), np.asarray(d.torque, float)
+            start = int(round((walk_start + d.t) / dt))
+            end = int(round((walk_start + d.t + d.duration) / dt))
+            events += [(start, 0, force, torque), (end, 1, -force, -torque)]
+        self._events = sorted(events, key=lambda e: (e[0], e[1]))
+        self._i = 0
+
+    def apply_due(self, plant: Plant, tick: int) -> None:
+        while self._i < len(self._events) and self._events[self._i][0] <= tick:
+            _, _, force, torque = self._events[self._i]
+            plant.apply_wrench(force, torque)
+            self._i += 1

@@ -1,0 +1,87 @@
+"""The simulated sensors: what a real robot measures, from MuJoCo's sensor data, with noise.
+
+The controller's only inputs: IMU orientation quaternion (x, y, z, w) and gyro (base frame),
+joint positions, velocities and torques. Noise is white per sample, biases are drawn once per
+run, all from one seeded generator (runs are reproducible).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+__all__ = ["SensorNoise", "Sensors"]
+
+
+@dataclasses.dataclass
+class SensorNoise:
+    """Standard deviations of white noise per sample, and constant biases drawn once per run."""
+
+    gyro_std: float = 0.0        #: [rad/s]
+    gyro_bias_std: float = 0.0   #: [rad/s], the bias of each axis ~ N(0, std)
+    orientation_std: float = 0.0  #: [rad], a small random rotation of the IMU quaternion
+    q_std: float = 0.0           #: [rad]
+    dq_std: float = 0.0          #: [rad/s]
+    tau_std: float = 0.0         #: [N m]
+
+    @classmethod
+    def realistic(cls) -> SensorNoise:
+        """Orders of magnitude of a tactical-grade IMU and 16-bit encoders."""
+        return cls(gyro_std=0.005, gyro_bias_std=0.002, orientation_std=0.002, q_std=1e-4,
+                   dq_std=0.01, tau_std=0.5)
+
+    def any(self) -> bool:
+        return any(v > 0 for v in dataclasses.astuple(self))
+
+
+def quat_mul_xyzw(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Hamilton product of two (x, y, z, w) quaternions."""
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return np.array([
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+        aw * bw - ax * bx - ay * by - az * bz,
+    ])
+
+
+class Sensors:
+    """Reads MuJoCo's sensor block into one buffer, `values` = [quat xyzw, gyro, q, dq, tau],
+    and adds the noise. `views` are (quat, gyro, q, dq, tau) slices of it, never reallocated."""
+
+    def __init__(self, slices: dict, n_joints: int, noise: SensorNoise | None, rng: np.random.Generator):
+        self.noise = noise or SensorNoise()
+        self._noisy = self.noise.any()  # once: read() runs every tick
+        self.rng = rng
+        self.gyro_bias = rng.normal(0.0, self.noise.gyro_bias_std, 3) if self.noise.gyro_bias_std > 0 else np.zeros(3)
+        q0 = slices["quat"].start
+        self._quat_idx = np.array([q0 + 1, q0 + 2, q0 + 3, q0])  # MuJoCo's (w, x, y, z) to (x, y, z, w)
+        self._gyro, self._q, self._dq, self._tau = slices["gyro"], slices["q"], slices["dq"], slices["tau"]
+        n = self.n = n_joints
+        self.values = np.zeros(7 + 3 * n)
+        v = self.values
+        self.views = (v[0:4], v[4:7], v[7:7 + n], v[7 + n:7 + 2 * n], v[7 + 2 * n:])
+
+    def read(self, sensordata: np.ndarray) -> None:
+        quat, gyro, q, dq, tau = self.views
+        np.take(sensordata, self._quat_idx, out=quat)
+        gyro[:] = sensordata[self._gyro]
+        q[:] = sensordata[self._q]
+        dq[:] = sensordata[self._dq]
+        tau[:] = sensordata[self._tau]
+        if not self._noisy:
+            return
+        nz, rng = self.noise, self.rng
+        if nz.orientation_std > 0:
+            dtheta = rng.normal(0.0, nz.orientation_std, 3)
+            dquat = np.concatenate([0.5 * dtheta, [1.0]])
+            quat[:] = quat_mul_xyzw(quat, dquat / np.linalg.norm(dquat))
+        gyro += self.gyro_bias + (rng.normal(0.0, nz.gyro_std, 3) if nz.gyro_std > 0 else 0.0)
+        if nz.q_std > 0:
+            q += rng.normal(0.0, nz.q_std, self.n)
+        if nz.dq_std > 0:
+            dq += rng.normal(0.0, nz.dq_std, self.n)
+        if nz.tau_std > 0:
+            tau += rng.normal(0.0, nz.tau_std, self.n)
