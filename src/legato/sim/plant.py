@@ -144,6 +144,16 @@ class Plant:
         """Base linear velocity (W), angular velocity (base frame), joints in the model's order."""
         return self.data.qvel[self.qvel_order]
 
+    def record_state(self, qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, forces: np.ndarray) -> None:
+        """The ground truth of this tick into preallocated rows (qpos, qvel, feet nf*3, forces nf*3),
+        without allocating: the run log's per-tick path."""
+        d = self.data
+        np.take(d.qpos, self.qpos_order, out=qpos)
+        np.take(d.qvel, self.qvel_order, out=qvel)
+        np.take(d.site_xpos, self._foot_sites, axis=0, out=feet.reshape(self.nf, 3))
+        np.take(d.sensordata, self._contact_adr, out=forces.reshape(self.nf, 3))
+        np.negative(forces, out=forces)
+
     def trunk_contacts(self) -> int:
         """How many contacts the trunk (the root body's geoms) has with the world."""
         d = self.data
@@ -180,9 +190,11 @@ class DisturbanceSchedule:
             events += [(start, 0, force, torque), (end, 1, -force, -torque)]
         self._events = sorted(events, key=lambda e: (e[0], e[1]))
         self._i = 0
+        self.next_tick = self._events[0][0] if self._events else None  #: the next event's tick
 
     def apply_due(self, plant: Plant, tick: int) -> None:
         while self._i < len(self._events) and self._events[self._i][0] <= tick:
             _, _, force, torque = self._events[self._i]
             plant.apply_wrench(force, torque)
             self._i += 1
+        self.next_tick = self._events[self._i][0] if self._i < len(self._events) else None

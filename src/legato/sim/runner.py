@@ -100,7 +100,6 @@ class Simulation:
             c_log, in_log, qpos_log, qvel_log = a["controller"], a["inputs"], a["qpos"], a["qvel"]
             feet_log, grf_log, cmd_log = a["feet"], a["contact_forces"], a["command"]
         contacts_log = np.zeros((n_ticks, 2))
-        row = np.zeros(len(fields))
         total_col = fields.index("time_total_us")
         ctrl_times = np.zeros(n_ticks)
         walk_tick = int(round(walk_start / dt))
@@ -111,27 +110,27 @@ class Simulation:
         inputs = plant.sensors.values
         data = plant.data
         update, write_log = ctrl.update, ctrl.write_log
+        read_sensors, apply_torques, record_state = plant.read_sensors, plant.apply_torques, plant.record_state
         state = schedule.state
+        command_row = np.array([state[c] for c in COMMAND_KEYS])  # the command in force
         wall0 = time.perf_counter()
         for k in range(n_ticks):
             if k == stand_tick:
                 ctrl.stand_up()
-            pushes.apply_due(plant, k)
+            if pushes.next_tick is not None and k >= pushes.next_tick:
+                pushes.apply_due(plant, k)
             if k >= walk_tick and schedule.next_time() <= (k - walk_tick) * dt + 1e-12:
                 schedule.apply_due(ctrl, (k - walk_tick) * dt)
-            plant.read_sensors()
-            plant.apply_torques(update(quat, gyro, q, dq, tau))
+                command_row[:] = [state[c] for c in COMMAND_KEYS]
+            read_sensors()
+            apply_torques(update(quat, gyro, q, dq, tau))
             if log:
-                write_log(row)
-                c_log[k] = row
+                write_log(c_log[k])
                 in_log[k] = inputs
-                qpos_log[k] = plant.qpos()
-                qvel_log[k] = plant.qvel()
-                feet_log[k] = plant.feet_positions().ravel()
-                grf_log[k] = plant.contact_forces().ravel()
-                cmd_log[k] = [state[c] for c in COMMAND_KEYS]
+                record_state(qpos_log[k], qvel_log[k], feet_log[k], grf_log[k])
+                cmd_log[k] = command_row
             # The tick's time: from the row just written, or (not logging) from the controller.
-            ctrl_times[k] = row[total_col] if log else ctrl.timings.total_us
+            ctrl_times[k] = c_log[k, total_col] if log else ctrl.timings.total_us
             if k % 10 == 0 and data.ncon:
                 contacts_log[k] = plant.non_foot_contacts(), plant.trunk_contacts()
             plant.step()
