@@ -85,6 +85,7 @@ set(LEGATO_SOURCES
   cpp/src/controller/parameters.cpp
   cpp/src/controller/command_shaping.cpp
   cpp/src/controller/clik.cpp
+  cpp/src/controller/safety.cpp
   cpp/src/controller/locomotion_controller.cpp
   cpp/src/controller/run_log.cpp)
 
@@ -163,6 +164,9 @@ if(LEGATO_BUILD_TESTS)
   add_executable(test_no_alloc cpp/tests/test_no_alloc.cpp)
   target_link_libraries(test_no_alloc PRIVATE legato_core)
   add_test(NAME no_alloc_tick COMMAND test_no_alloc ${LEGATO_HYQ_URDF})
+  add_executable(test_fuzz_tick cpp/tests/test_fuzz_tick.cpp)
+  target_link_libraries(test_fuzz_tick PRIVATE legato_core)
+  add_test(NAME fuzz_tick COMMAND test_fuzz_tick ${LEGATO_HYQ_URDF} 20000)
   add_test(NAME cpp_example_stand COMMAND legato_stand ${LEGATO_HYQ_URDF})
   add_test(NAME cpp_example_walk COMMAND legato_walk ${LEGATO_HYQ_URDF})
 endif()

@@ -28,7 +28,21 @@ void bind_controller(nb::module_& m) {
       .value("STANDING", LocomotionMode::Standing)
       .value("WALKING", LocomotionMode::Walking)
       .value("STANDING_DOWN", LocomotionMode::StandingDown)
-      .value("DOWN", LocomotionMode::Down);
+      .value("DOWN", LocomotionMode::Down)
+      .value("DAMPING", LocomotionMode::Damping)
+      .value("PASSIVE", LocomotionMode::Passive);
+  nb::enum_<SafetyReason>(m, "SafetyReason")
+      .value("NONE", SafetyReason::None)
+      .value("REQUESTED", SafetyReason::Requested)
+      .value("TILT", SafetyReason::Tilt)
+      .value("HEIGHT_COLLAPSE", SafetyReason::HeightCollapse)
+      .value("NO_CONTACT", SafetyReason::NoContact)
+      .value("JOINT_VELOCITY", SafetyReason::JointVelocity)
+      .value("JOINT_POSITION", SafetyReason::JointPosition)
+      .value("TORQUE_SATURATION", SafetyReason::TorqueSaturation)
+      .value("QP_FAILURE", SafetyReason::QpFailure)
+      .value("SENSOR_FAULT", SafetyReason::SensorFault)
+      .value("STALE_SENSORS", SafetyReason::StaleSensors);
   using P = LocomotionParameters;
   nb::class_<P>(m, "LocomotionParameters")
       .def(nb::init<>())
@@ -76,6 +90,24 @@ void bind_controller(nb::module_& m) {
       .def_rw("terrain_estimation", &P::terrain_estimation)
       .def_rw("terrain_filter_time", &P::terrain_filter_time)
       .def_rw("terrain_max_inclination", &P::terrain_max_inclination)
+      .def_rw("safety_supervisor", &P::safety_supervisor)
+      .def_rw("safety_max_tilt", &P::safety_max_tilt)
+      .def_rw("safety_min_height_fraction", &P::safety_min_height_fraction)
+      .def_rw("safety_height_time", &P::safety_height_time)
+      .def_rw("safety_no_contact_time", &P::safety_no_contact_time)
+      .def_rw("safety_velocity_margin", &P::safety_velocity_margin)
+      .def_rw("safety_velocity_time", &P::safety_velocity_time)
+      .def_rw("safety_position_margin", &P::safety_position_margin)
+      .def_rw("safety_position_time", &P::safety_position_time)
+      .def_rw("safety_saturation_time", &P::safety_saturation_time)
+      .def_rw("safety_qp_failure_time", &P::safety_qp_failure_time)
+      .def_rw("safety_sensor_fault_time", &P::safety_sensor_fault_time)
+      .def_rw("safety_stale_time", &P::safety_stale_time)
+      .def_rw("damping_kd", &P::damping_kd)
+      .def_rw("damping_torque_fraction", &P::damping_torque_fraction)
+      .def_rw("safety_upright_tilt", &P::safety_upright_tilt)
+      .def_rw("safety_still_speed", &P::safety_still_speed)
+      .def_rw("safety_still_time", &P::safety_still_time)
       .def("validate", &P::validate, "n_joints"_a, "n_feet"_a)
       .def("__repr__", [](const P& p) {
              std::ostringstream os;
@@ -100,6 +132,8 @@ void bind_controller(nb::module_& m) {
       .def_rw("rpy", &LocomotionCommand::rpy)
       .def_rw("height", &LocomotionCommand::height)
       .def_rw("step_height", &LocomotionCommand::step_height)
+      .def("validate", &LocomotionCommand::validate, "parameters"_a,
+           "NonFiniteError or InvalidParameterError against the parameters' limits.")
       .def("__repr__", [](const LocomotionCommand& c) {
              std::ostringstream os;
              os << "LocomotionCommand(twist=" << format_vector(c.twist) << ", rpy=" << format_vector(c.rpy)
@@ -130,6 +164,14 @@ void bind_controller(nb::module_& m) {
       .def("stop_walking", &C::stop_walking)
       .def("set_gait", &C::set_gait, "name"_a)
       .def("set_gait_timing", &C::set_gait_timing, "cycle_time"_a, "duty_factor"_a)
+      .def("damp", &C::damp, "Safe mode Damping now: tau = -Kd dq, bounded.")
+      .def("passive", &C::passive, "Safe mode Passive now: zero torques.")
+      .def("reset", &C::reset, "Leaves a safe mode for Idle, the robot upright or lying still (else StateError).")
+      .def_prop_ro("can_leave_safe_mode", &C::can_leave_safe_mode)
+      .def_prop_ro("in_safe_mode", &C::in_safe_mode)
+      .def_prop_ro("safety_reason", &C::safety_reason)
+      .def_prop_ro("safety_time", &C::safety_time, "When the safe mode began [s of the controller's time].")
+      .def_prop_ro("sensors_replaced", &C::sensors_replaced, "Readings replaced by their last good value this tick.")
       .def_prop_ro("parameters", [](const C& c) {
              ParametersView v;
              static_cast<LocomotionParameters&>(v) = c.parameters();

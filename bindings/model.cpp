@@ -22,6 +22,7 @@ void bind_model(nb::module_& m) {
       .def_prop_ro("joint_position_lower", &RobotModel::joint_position_lower, nb::rv_policy::copy)
       .def_prop_ro("joint_position_upper", &RobotModel::joint_position_upper, nb::rv_policy::copy)
       .def_prop_ro("joint_torque_limit", &RobotModel::joint_torque_limit, nb::rv_policy::copy)
+      .def_prop_ro("joint_velocity_limit", &RobotModel::joint_velocity_limit, nb::rv_policy::copy)
       .def("update", &RobotModel::update, "quat_base_to_world"_a, "omega_base_local"_a,
            "q_joints"_a, "v_joints"_a)
       .def_prop_ro("q", &RobotModel::q, nb::rv_policy::copy)

@@ -16,6 +16,7 @@ NB_MODULE(_core, m) {
   static nb::exception<UnknownNameError> exc_name(m, "UnknownNameError", exc_error.ptr());
   static nb::exception<ModelError> exc_model(m, "ModelError", exc_error.ptr());
   static nb::exception<StackError> exc_stack(m, "StackError", exc_error.ptr());
+  static nb::exception<StateError> exc_state(m, "StateError", exc_error.ptr());
 
   m.def("rotation_from_rpy", &rotation_from_rpy, "roll"_a, "pitch"_a, "yaw"_a,
         "R = Rz(yaw) Ry(pitch) Rx(roll), the URDF's and the paper's ZYX convention [rad].");

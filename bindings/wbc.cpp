@@ -281,7 +281,8 @@ void bind_wbc(nb::module_& m) {
   nb::enum_<TickStatus>(m, "TickStatus")
       .value("OK", TickStatus::Ok)
       .value("DEGRADED", TickStatus::Degraded)
-      .value("FAILED", TickStatus::Failed);
+      .value("FAILED", TickStatus::Failed)
+      .value("CLIPPED", TickStatus::Clipped);
   nb::class_<TickTimings>(m, "TickTimings")
       .def_ro("model_update_us", &TickTimings::model_update_us)
       .def_ro("tasks_us", &TickTimings::tasks_us)
@@ -299,6 +300,9 @@ void bind_wbc(nb::module_& m) {
       .def_prop_ro("joint_accelerations", [](const WholeBodyController& w) -> Vector { return w.joint_accelerations(); })
       .def_prop_ro("contact_forces", [](const WholeBodyController& w) -> Vector { return w.contact_forces(); })
       .def_prop_ro("torques", &WholeBodyController::torques, nb::rv_policy::copy)
+      .def_prop_ro("clip_excess", &WholeBodyController::clip_excess)
+      .def_prop_ro("clipped_ticks", &WholeBodyController::clipped_ticks)
+      .def_prop_rw("clip_tolerance", &WholeBodyController::clip_tolerance, &WholeBodyController::set_clip_tolerance)
       .def_prop_ro("generalized_forces", &WholeBodyController::generalized_forces, nb::rv_policy::copy)
       .def_prop_ro("timings", &WholeBodyController::timings, nb::rv_policy::copy)
       .def_prop_ro("ticks", &WholeBodyController::ticks)

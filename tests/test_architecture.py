@@ -118,7 +118,7 @@ def test_leg_jacobian_and_mass_block():
 # ------------------------------------------------------------------ defects found on the way
 def test_parameters_cannot_be_changed_silently():
     """`loco.parameters.max_stride = 0.1` used to change a copy and nothing else."""
-    loco = legato.make_locomotion("hyq")
+    loco = legato.make_locomotion("hyq", safety_supervisor=False)  # fed a frozen state below
     with pytest.raises(errors.InvalidParameterError, match="read-only; use loco.set_parameters\\(max_stride"):
         loco.parameters.max_stride = 0.1
     loco.set_parameters(max_stride=0.1)
@@ -281,7 +281,7 @@ def test_arrays_from_lists_and_clear_shape_errors():
         loco.update([0, 0, 0, 1], [[0, 0], [0, 0]], q, [0.0] * 12, [0.0] * 12)
     with pytest.raises(errors.DimensionError, match="expected an array of numbers, got str"):
         loco.update("abc", [0, 0, 0], q, [0.0] * 12, [0.0] * 12)
-    with pytest.raises(errors.DimensionError, match="q_joints must have 12 entries, got 11"):
+    with pytest.raises(errors.DimensionError, match="q must have 12 entries, got 11"):
         loco.update([0, 0, 0, 1], [0, 0, 0], q[:11], [0.0] * 12, [0.0] * 12)
     c = legato.LocomotionCommand()
     c.twist = [0.2, 0.0, 0.1]

@@ -238,8 +238,9 @@ def test_controller_input_errors():
     quat = np.array([0.0, 0.0, 0.0, 1.0])
     with pytest.raises(errors.DimensionError, match="tau_measured must have 12 entries, got 11"):
         loco.update(quat, np.zeros(3), q, np.zeros(12), np.zeros(11))
-    with pytest.raises(errors.NonFiniteError):
-        loco.update(np.array([0.0, np.nan, 0.0, 1.0]), np.zeros(3), q, np.zeros(12), np.zeros(12))
+    # A bad value is no error of the tick's: the reading is replaced by the last good one.
+    tau = loco.update(np.array([0.0, np.nan, 0.0, 1.0]), np.zeros(3), q, np.zeros(12), np.zeros(12))
+    assert np.all(np.isfinite(tau)) and loco.sensors_replaced == 1
     with pytest.raises(errors.NonFiniteError, match="twist"):
         loco.set_command(legato.command(vx=float("nan")))
     with pytest.raises(errors.InvalidParameterError, match="roll and pitch must be within"):

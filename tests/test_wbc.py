@@ -9,6 +9,8 @@ from conftest import random_state
 from legato import LinearTask, QpStatus, TickStatus
 
 IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])
+#: Every level solved; CLIPPED: and torques beyond the effort limits were clipped (random states).
+SOLVED = (TickStatus.OK, TickStatus.CLIPPED)
 
 
 def stand(ctrl, ticks=3):
@@ -76,7 +78,7 @@ def test_same_qp_by_an_independent_solver(stack, backend):
         for f in range(4):
             ctrl.contacts.set_stance(f, rng.random() < 0.75)
         quat, omega, q, v = random_state(rng, ctrl.profile.nominal_posture, 0.5)
-        if ctrl.wbc.update(quat, omega, q, v) != TickStatus.OK:
+        if ctrl.wbc.update(quat, omega, q, v) not in SOLVED:
             continue
         for k in range(ctrl.wbc.n_levels):
             P = ctrl.wbc.problem(k)
@@ -131,12 +133,12 @@ def test_strict_priority_is_not_degraded_by_lower_levels():
     for trial in range(10):
         t = random_hierarchy(rng, ctrl)
         wbc, status = solve_stack(ctrl, t, constraints)
-        assert status == TickStatus.OK
+        assert status in SOLVED
         x = wbc.solution
         for k in range(3):
             # level k alone, under the same constraints and the equalities of the levels above
             alone, s = solve_stack(ctrl, t[: k + 1], constraints)
-            assert s == TickStatus.OK
+            assert s in SOLVED
             best = alone.level_result(k).cost
             got = float(np.sum((t[k].A @ x - t[k].b) ** 2))
             assert got <= best + 1e-5 * max(1.0, best), (trial, k, got, best)
@@ -167,13 +169,13 @@ def test_s1_close_to_s3_with_weight_ratios_1e3():
             for f in range(4):
                 c.contacts.set_stance(f, bool(stance[f]))
             c.tasks.orientation.set_reference_rpy(0.05, -0.05, 0.0)
-            assert c.wbc.update(quat, omega, q, v) == TickStatus.OK
+            assert c.wbc.update(quat, omega, q, v) in SOLVED
         J = s3c.model.feet_jacobian
         drift = np.concatenate([s3c.model.foot_drift(i) for i in range(4)])
         for c in (s3c, s1c):
             acc = (J @ c.wbc.joint_accelerations + drift).reshape(4, 3)
             assert np.abs(acc[stance]).max() < 5e-3  # [m/s^2]
-        tau3, tau1 = s3c.wbc.torques, s1c.wbc.torques
+        tau3, tau1 = s3c.wbc.generalized_forces[6:], s1c.wbc.generalized_forces[6:]  # before any clipping
         d_tau.append(np.abs(tau3 - tau1).max() / np.abs(tau3).max())
         w3, w1 = (s3c.model.base_orientation_jacobian @ c.wbc.joint_accelerations for c in (s3c, s1c))
         d_omega.append(np.linalg.norm(w3 - w1) / np.linalg.norm(w3))
@@ -207,7 +209,7 @@ def test_friction_cone_holds_when_the_task_asks_for_more():
     t = ctrl.tasks
     stack = (1e3 * push + t.posture) << t.dynamics << t.friction << t.joint_acceleration << t.force_bounds
     wbc = legato.WholeBodyController(ctrl.model, ctrl.contacts, stack)
-    assert wbc.compute() == TickStatus.OK
+    assert wbc.compute() in SOLVED
     F = wbc.contact_forces.reshape(4, 3)
     k = np.sqrt(0.5) * mu
     assert np.all(np.abs(F[:, 0]) <= k * F[:, 2] + 1e-6)

@@ -19,6 +19,9 @@ int main(int argc, char** argv) {
     LocomotionParameters p;  // Table 2 and Sec. 5 defaults; a profile would set these
     p.nominal_posture = examples::hyq_nominal_posture(*model);
     p.stance_kd = 40.0;
+    // The stand-in robot below does not move under the torques, so a leg may stay at its
+    // torque limit; on a real robot, keep the default (0.5 s) and let the supervisor damp.
+    p.safety_saturation_time = 1e9;
     LocomotionController loco(model, p, {Gait::trot(0.8, 0.65), Gait::crawl(1.6, 0.8)}, "S1");
 
     std::mt19937 rng(1);
@@ -56,7 +59,8 @@ int main(int argc, char** argv) {
       (void)out;
       if (loco.mode() == LocomotionMode::Walking) walking_us.push_back(us);
       if (loco.mode() != last) {
-        std::printf("t = %5.2f s: %s\n", i * p.dt, to_string(loco.mode()));
+        std::printf("t = %5.2f s: %s%s%s\n", i * p.dt, to_string(loco.mode()), loco.in_safe_mode() ? ", " : "",
+                    loco.in_safe_mode() ? to_string(loco.safety_reason()) : "");
         last = loco.mode();
       }
     }

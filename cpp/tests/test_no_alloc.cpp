@@ -144,8 +144,9 @@ int run(const char* urdf, bool use_s3) {
   int printed = 0;
   for (int i = 20; i < 2020; ++i) {
     const TickStatus s = tick(i);
-    ok += s == TickStatus::Ok ? 1 : 0;
-    if (s != TickStatus::Ok && printed < 5) {
+    const bool solved = s == TickStatus::Ok || s == TickStatus::Clipped;  // Clipped: at the torque limits
+    ok += solved ? 1 : 0;
+    if (!solved && printed < 5) {
       arm(false);
       ++printed;
       std::printf("tick %d: %s, levels:", i, to_string(s));
@@ -159,7 +160,7 @@ int run(const char* urdf, bool use_s3) {
   }
   arm(false);
   std::printf(
-      "%s: %d of 2000 ticks ok; heap allocations outside the QP back-end: %ld; inside %s's "
+      "%s: %d of 2000 ticks solved; heap allocations outside the QP back-end: %ld; inside %s's "
       "solve: %ld, in %ld of %d QP solves\n",
       use_s3 ? "S3" : "S1", ok, static_cast<long>(g_allocations), settings.backend.c_str(),
       static_cast<long>(g_solver_allocations), static_cast<long>(g_solver_ticks_allocating),
@@ -174,10 +175,13 @@ int run(const char* urdf, bool use_s3) {
   return 0;
 }
 
-/// The whole locomotion tick (estimators, scheduler, planner, trajectories, CLIK, WBC) through
-/// stand-up, walking (trot, then a switch to crawl), command changes and stand-down. The plant
-/// is synthetic: the measured state follows the references with noise, the measured torques are
-/// the last output, so swings end by the touch-down timeout as well as by contact.
+/// The whole locomotion tick (screen, estimators, scheduler, planner, trajectories, CLIK, WBC,
+/// supervisor) through stand-up, walking (trot, then a switch to crawl), command changes and
+/// stand-down, then bad readings (NaN, absurd) that the screen replaces and that finally trip the
+/// supervisor, Damping, Passive, reset and a second stand-up. The plant is synthetic: the
+/// measured state follows the references with noise, the measured torques are the last output,
+/// so swings end by the touch-down timeout as well as by contact (and a leg may stay at its
+/// torque limit, which the saturation check would trip on: it is off here).
 int run_locomotion(const char* urdf, const char* stack) {
   using namespace legato;
   auto model = examples::load_hyq(urdf);
@@ -185,6 +189,7 @@ int run_locomotion(const char* urdf, const char* stack) {
   p.nominal_posture = examples::hyq_nominal_posture(*model);
   p.stand_up_time = 0.3;
   p.stand_down_time = 0.3;
+  p.safety_saturation_time = 1e9;
   std::vector<Gait> gaits = {Gait::trot(0.8, 0.65), Gait::crawl(1.6, 0.8)};
   LocomotionController loco(model, p, gaits, stack);
   std::mt19937 rng(11);
@@ -208,6 +213,11 @@ int run_locomotion(const char* urdf, const char* stack) {
     if (i == 400) loco.start_walking();
     if (i == 2500) loco.set_gait("crawl");
     if (i == 5000) loco.stand_down();
+    if (i >= 6000 && i < 6005) q[3] = std::nan("");  // replaced: goes on
+    if (i >= 6100 && i < 6200) dq[5] = 1e9;          // absurd for 100 ms: trips
+    if (i == 6700) loco.reset();                     // lying still in Damping
+    if (i == 6750) loco.stand_up();
+    if (i == 7100) loco.passive();
     loco.update(quat, gyro, q, dq, tau);
   };
   loco.update(quat, gyro, q, dq, tau);  // Idle
@@ -215,18 +225,28 @@ int run_locomotion(const char* urdf, const char* stack) {
   for (int i = 0; i < 20; ++i) tick(i);
   arm(true);
   int walking = 0, swings = 0;
-  for (int i = 20; i < 6000; ++i) {
+  int replaced = 0;
+  SafetyReason tripped = SafetyReason::None;
+  LocomotionMode at_5999 = LocomotionMode::Idle;
+  for (int i = 20; i < 7200; ++i) {
     tick(i);
     walking += loco.mode() == LocomotionMode::Walking ? 1 : 0;
     for (int f = 0; f < 4; ++f) swings += loco.leg_phase(f) == LegPhase::Swing ? 1 : 0;
+    replaced += loco.sensors_replaced();
+    if (tripped == SafetyReason::None) tripped = loco.safety_reason();
+    if (i == 5999) at_5999 = loco.mode();
   }
   arm(false);
   const bool ok = g_allocations == 0 && g_solver_allocations == 0 && walking > 3000 && swings > 1000 &&
-                  loco.mode() == LocomotionMode::Down && loco.gait().name == "crawl";
+                  at_5999 == LocomotionMode::Down && loco.gait().name == "crawl" && replaced >= 100 &&
+                  tripped == SafetyReason::SensorFault && loco.mode() == LocomotionMode::Passive &&
+                  loco.torques().allFinite();
   std::printf("locomotion %s: %d walking ticks, %d leg-swing ticks, %d touch-downs (%d by timeout), "
-              "final mode %s, gait %s; heap allocations: %ld\n",
-              stack, walking, swings, loco.touchdowns(), loco.late_touchdowns(), to_string(loco.mode()),
-              loco.gait().name.c_str(), static_cast<long>(g_allocations + g_solver_allocations));
+              "mode before the faults %s, %d readings replaced, trip %s, final mode %s, gait %s; heap "
+              "allocations: %ld\n",
+              stack, walking, swings, loco.touchdowns(), loco.late_touchdowns(), to_string(at_5999), replaced,
+              to_string(tripped), to_string(loco.mode()), loco.gait().name.c_str(),
+              static_cast<long>(g_allocations + g_solver_allocations));
   return ok ? 0 : 1;
 }
 

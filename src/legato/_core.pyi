@@ -32,6 +32,9 @@ class ModelError(LegatoError):
 class StackError(LegatoError):
     pass
 
+class StateError(LegatoError):
+    pass
+
 def rotation_from_rpy(roll: float, pitch: float, yaw: float) -> Annotated[NDArray[numpy.float64], dict(shape=(3, 3), order='F')]:
     """
     R = Rz(yaw) Ry(pitch) Rx(roll), the URDF's and the paper's ZYX convention [rad].
@@ -87,6 +90,9 @@ class RobotModel:
 
     @property
     def joint_torque_limit(self) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]: ...
+
+    @property
+    def joint_velocity_limit(self) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]: ...
 
     def update(self, quat_base_to_world: numpy.typing.ArrayLike, omega_base_local: numpy.typing.ArrayLike, q_joints: numpy.typing.ArrayLike, v_joints: numpy.typing.ArrayLike) -> None: ...
 
@@ -694,6 +700,8 @@ class TickStatus(enum.Enum):
 
     FAILED = 2
 
+    CLIPPED = 3
+
 class TickTimings:
     @property
     def model_update_us(self) -> float: ...
@@ -731,6 +739,18 @@ class WholeBodyController:
 
     @property
     def torques(self) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]: ...
+
+    @property
+    def clip_excess(self) -> float: ...
+
+    @property
+    def clipped_ticks(self) -> int: ...
+
+    @property
+    def clip_tolerance(self) -> float: ...
+
+    @clip_tolerance.setter
+    def clip_tolerance(self, arg: float, /) -> None: ...
 
     @property
     def generalized_forces(self) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]: ...
@@ -913,6 +933,33 @@ class LocomotionMode(enum.Enum):
     STANDING_DOWN = 4
 
     DOWN = 5
+
+    DAMPING = 6
+
+    PASSIVE = 7
+
+class SafetyReason(enum.Enum):
+    NONE = 0
+
+    REQUESTED = 1
+
+    TILT = 2
+
+    HEIGHT_COLLAPSE = 3
+
+    NO_CONTACT = 4
+
+    JOINT_VELOCITY = 5
+
+    JOINT_POSITION = 6
+
+    TORQUE_SATURATION = 7
+
+    QP_FAILURE = 8
+
+    SENSOR_FAULT = 9
+
+    STALE_SENSORS = 10
 
 class LocomotionParameters:
     def __init__(self) -> None: ...
@@ -1181,6 +1228,114 @@ class LocomotionParameters:
     @terrain_max_inclination.setter
     def terrain_max_inclination(self, arg: float, /) -> None: ...
 
+    @property
+    def safety_supervisor(self) -> bool: ...
+
+    @safety_supervisor.setter
+    def safety_supervisor(self, arg: bool, /) -> None: ...
+
+    @property
+    def safety_max_tilt(self) -> float: ...
+
+    @safety_max_tilt.setter
+    def safety_max_tilt(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_min_height_fraction(self) -> float: ...
+
+    @safety_min_height_fraction.setter
+    def safety_min_height_fraction(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_height_time(self) -> float: ...
+
+    @safety_height_time.setter
+    def safety_height_time(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_no_contact_time(self) -> float: ...
+
+    @safety_no_contact_time.setter
+    def safety_no_contact_time(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_velocity_margin(self) -> float: ...
+
+    @safety_velocity_margin.setter
+    def safety_velocity_margin(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_velocity_time(self) -> float: ...
+
+    @safety_velocity_time.setter
+    def safety_velocity_time(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_position_margin(self) -> float: ...
+
+    @safety_position_margin.setter
+    def safety_position_margin(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_position_time(self) -> float: ...
+
+    @safety_position_time.setter
+    def safety_position_time(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_saturation_time(self) -> float: ...
+
+    @safety_saturation_time.setter
+    def safety_saturation_time(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_qp_failure_time(self) -> float: ...
+
+    @safety_qp_failure_time.setter
+    def safety_qp_failure_time(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_sensor_fault_time(self) -> float: ...
+
+    @safety_sensor_fault_time.setter
+    def safety_sensor_fault_time(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_stale_time(self) -> float: ...
+
+    @safety_stale_time.setter
+    def safety_stale_time(self, arg: float, /) -> None: ...
+
+    @property
+    def damping_kd(self) -> float: ...
+
+    @damping_kd.setter
+    def damping_kd(self, arg: float, /) -> None: ...
+
+    @property
+    def damping_torque_fraction(self) -> float: ...
+
+    @damping_torque_fraction.setter
+    def damping_torque_fraction(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_upright_tilt(self) -> float: ...
+
+    @safety_upright_tilt.setter
+    def safety_upright_tilt(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_still_speed(self) -> float: ...
+
+    @safety_still_speed.setter
+    def safety_still_speed(self, arg: float, /) -> None: ...
+
+    @property
+    def safety_still_time(self) -> float: ...
+
+    @safety_still_time.setter
+    def safety_still_time(self, arg: float, /) -> None: ...
+
     def validate(self, n_joints: int, n_feet: int) -> None: ...
 
     def __repr__(self) -> str: ...
@@ -1227,6 +1382,11 @@ class LocomotionCommand:
     @step_height.setter
     def step_height(self, arg: float, /) -> None: ...
 
+    def validate(self, parameters: LocomotionParameters) -> None:
+        """
+        NonFiniteError or InvalidParameterError against the parameters' limits.
+        """
+
     def __repr__(self) -> str: ...
 
 class LocomotionTimings:
@@ -1269,6 +1429,34 @@ class LocomotionController:
     def set_gait(self, name: str) -> None: ...
 
     def set_gait_timing(self, cycle_time: float, duty_factor: float) -> None: ...
+
+    def damp(self) -> None:
+        """Safe mode Damping now: tau = -Kd dq, bounded."""
+
+    def passive(self) -> None:
+        """Safe mode Passive now: zero torques."""
+
+    def reset(self) -> None:
+        """
+        Leaves a safe mode for Idle, the robot upright or lying still (else StateError).
+        """
+
+    @property
+    def can_leave_safe_mode(self) -> bool: ...
+
+    @property
+    def in_safe_mode(self) -> bool: ...
+
+    @property
+    def safety_reason(self) -> SafetyReason: ...
+
+    @property
+    def safety_time(self) -> float:
+        """When the safe mode began [s of the controller's time]."""
+
+    @property
+    def sensors_replaced(self) -> int:
+        """Readings replaced by their last good value this tick."""
 
     @property
     def parameters(self) -> ParametersView:

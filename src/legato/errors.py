@@ -6,6 +6,7 @@ from legato._core import (  # noqa: F401
     ModelError,
     NonFiniteError,
     StackError,
+    StateError,
     UnknownNameError,
 )
 
@@ -17,4 +18,5 @@ __all__ = [
     "UnknownNameError",
     "ModelError",
     "StackError",
+    "StateError",
 ]

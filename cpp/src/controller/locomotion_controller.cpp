@@ -37,6 +37,8 @@ const char* to_string(LocomotionMode mode) {
     case LocomotionMode::Walking: return "walking";
     case LocomotionMode::StandingDown: return "standing_down";
     case LocomotionMode::Down: return "down";
+    case LocomotionMode::Damping: return "damping";
+    case LocomotionMode::Passive: return "passive";
   }
   return "unknown";
 }
@@ -67,6 +69,8 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
       blend_from_(params_.nominal_posture),
       blend_to_(params_.nominal_posture),
       rest_(params_.rest_posture.size() ? params_.rest_posture : params_.nominal_posture),
+      screen_(*model_, params_.nominal_posture),
+      supervisor_(*model_),
       q_(Vector::Zero(n_)),
       dq_(Vector::Zero(n_)),
       tau_meas_(Vector::Zero(n_)),
@@ -74,6 +78,12 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
       tau_limit_(model_->joint_torque_limit()),
       kp_(Vector::Constant(n_, params_.stance_kp)),
       kd_(Vector::Constant(n_, params_.stance_kd)) {
+  const double weight = model_->total_mass() * model_->gravity();
+  if (!(params_.contact_threshold < weight)) {
+    throw InvalidParameterError("LocomotionParameters.contact_threshold must be below the robot's weight (" +
+                                std::to_string(weight) + " N): no foot could read a contact, got " +
+                                std::to_string(params_.contact_threshold));
+  }
   for (int i = 0; i < nf_; ++i) contacts_->set_friction(i, friction);
   apply_task_parameters();
   Stack s = tasks_.stack(stack_kind_, s1_weights);
@@ -125,11 +135,55 @@ void LocomotionController::enter(LocomotionMode mode) {
 }
 
 void LocomotionController::stand_up() {
-  if (mode_ == LocomotionMode::Idle || mode_ == LocomotionMode::Down ||
-      mode_ == LocomotionMode::StandingDown) {
-    stand_down_requested_ = false;
-    enter(LocomotionMode::StandingUp);
+  if (in_safe_mode()) {
+    require_leavable("stand_up()");
+    safety_reason_ = SafetyReason::None;
+  } else if (!(mode_ == LocomotionMode::Idle || mode_ == LocomotionMode::Down ||
+               mode_ == LocomotionMode::StandingDown)) {
+    return;
   }
+  stand_down_requested_ = false;
+  enter(LocomotionMode::StandingUp);
+}
+
+bool LocomotionController::can_leave_safe_mode() const {
+  const Eigen::Matrix3d& R = model_->rotation_base_to_world();
+  const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  const bool upright = std::abs(roll) < params_.safety_upright_tilt && std::abs(pitch) < params_.safety_upright_tilt;
+  return upright || supervisor_.still();
+}
+
+void LocomotionController::require_leavable(const char* what) const {
+  if (!can_leave_safe_mode()) {
+    throw StateError(std::string(what) + " leaves the safe mode only with the robot upright (|roll|, |pitch| < " +
+                     std::to_string(params_.safety_upright_tilt) + " rad) or lying still; it is " +
+                     to_string(mode_) + " since " + to_string(safety_reason_) + " and moving or tilted");
+  }
+}
+
+void LocomotionController::damp() { enter_safe_mode(LocomotionMode::Damping, SafetyReason::Requested); }
+void LocomotionController::passive() { enter_safe_mode(LocomotionMode::Passive, SafetyReason::Requested); }
+
+void LocomotionController::reset() {
+  if (!in_safe_mode()) {
+    throw StateError(std::string("reset() leaves a safe mode; the controller is ") + to_string(mode_));
+  }
+  require_leavable("reset()");
+  safety_reason_ = SafetyReason::None;
+  enter(LocomotionMode::Idle);
+}
+
+void LocomotionController::enter_safe_mode(LocomotionMode mode, SafetyReason reason) {
+  if (!in_safe_mode()) {  // the first reason stays; damp() after a trip only changes the mode
+    safety_reason_ = reason;
+    safety_time_ = time_;
+  }
+  enter(mode);
+  walk_requested_ = false;
+  stand_down_requested_ = false;
+  scheduler_.stop();
+  shaper_.stop();
+  supervisor_.reset_timers();
 }
 
 void LocomotionController::stand_down() {
@@ -181,9 +235,16 @@ const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4
   estimate();
   switch (mode_) {
     case LocomotionMode::Idle:
+    case LocomotionMode::Damping:
+    case LocomotionMode::Passive:
       clik_.hold(q_);
-      tau_.setZero();
       yaw_initialized_ = false;
+      if (mode_ == LocomotionMode::Idle) {
+        tau_.setZero();
+      } else {
+        safe_torques();
+      }
+      supervise();  // the timers only: nothing trips outside the active modes
       timings_.wpg_us = us_since(t_model);
       timings_.wbc_us = 0.0;
       timings_.total_us = us_since(t0);
@@ -198,6 +259,7 @@ const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4
   const auto t1 = Clock::now();
   timings_.wpg_us = us_between(t_model, t1);
   apply_torques();
+  supervise();
   timings_.wbc_us = us_since(t1);
   timings_.total_us = us_since(t0);
   return tau_;
@@ -208,11 +270,15 @@ void LocomotionController::read_sensors(const Eigen::Ref<const Eigen::Vector4d>&
                                         const Eigen::Ref<const Vector>& q,
                                         const Eigen::Ref<const Vector>& dq,
                                         const Eigen::Ref<const Vector>& tau_measured) {
-  detail::check_vector(tau_measured, n_, "tau_measured");
-  model_->update(quat, gyro, q, dq);  // checks the other inputs
-  q_ = q;
-  dq_ = dq;
-  tau_meas_ = tau_measured;
+  // Sizes are the caller's error; values never are: the screen replaces a bad one.
+  detail::check_size(q, n_, "q");
+  detail::check_size(dq, n_, "dq");
+  detail::check_size(tau_measured, n_, "tau_measured");
+  screen_.screen(quat, gyro, q, dq, tau_measured, params_.dt);
+  model_->update_unchecked(screen_.quat(), screen_.gyro(), screen_.q(), screen_.dq());
+  q_ = screen_.q();
+  dq_ = screen_.dq();
+  tau_meas_ = screen_.tau();
   time_ += params_.dt;
   mode_time_ += params_.dt;
   legs_.advance_clocks(params_.dt);
@@ -355,17 +421,37 @@ void LocomotionController::set_task_references() {
                                     Eigen::Vector3d::Zero());
 }
 
-void LocomotionController::apply_torques() {
-  wbc_->compute();
-  const Vector& tau = wbc_->torques();
-  if (!tau.allFinite()) return;  // keep the last torques (the WBC returns its last good output)
-  bool clipped = false;
-  for (int j = 0; j < n_; ++j) {
-    const double t = std::clamp(tau(j), -tau_limit_(j), tau_limit_(j));
-    clipped = clipped || t != tau(j);
-    tau_(j) = t;
+void LocomotionController::supervise() {
+  const bool active = !(mode_ == LocomotionMode::Idle || in_safe_mode());
+  const bool standing = mode_ == LocomotionMode::Standing || mode_ == LocomotionMode::Walking;
+  const Eigen::Matrix3d& R = model_->rotation_base_to_world();
+  const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  int contacts = 0;
+  for (int i = 0; i < nf_; ++i) contacts += legs_[i].contact ? 1 : 0;
+  const SafetyReason reason =
+      supervisor_.check(*model_, screen_, params_, active, standing, roll, pitch, height_estimator_.estimate(),
+                        contacts, wbc_->status() == TickStatus::Failed, tau_);
+  if (reason == SafetyReason::None) return;
+  enter_safe_mode(LocomotionMode::Damping, reason);
+  safe_torques();  // this very tick
+}
+
+void LocomotionController::safe_torques() {
+  if (mode_ == LocomotionMode::Passive) {
+    tau_.setZero();
+    return;
   }
-  if (clipped) ++saturated_;
+  for (int j = 0; j < n_; ++j) {
+    const double bound = params_.damping_torque_fraction * tau_limit_(j);
+    tau_(j) = std::clamp(-params_.damping_kd * dq_(j), -bound, bound);
+  }
+}
+
+void LocomotionController::apply_torques() {
+  wbc_->compute();  // its torques are within the effort limits; a failed tick repeats the last good
+  const Vector& tau = wbc_->torques();
+  if (tau.allFinite()) tau_ = tau;  // (always, by construction; the guard costs nothing)
+  if (wbc_->clip_excess() > 0.0) ++saturated_;
 }
 
 }  // namespace legato

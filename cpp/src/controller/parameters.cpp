@@ -42,6 +42,16 @@ void LocomotionParameters::validate(int n, int n_feet) const {
       {terrain_filter_time, "LocomotionParameters.terrain_filter_time"},
       {terrain_max_inclination, "LocomotionParameters.terrain_max_inclination"},
       {yaw_tracking_window, "LocomotionParameters.yaw_tracking_window"},
+      {safety_max_tilt, "LocomotionParameters.safety_max_tilt"},
+      {safety_no_contact_time, "LocomotionParameters.safety_no_contact_time"},
+      {safety_position_margin, "LocomotionParameters.safety_position_margin"},
+      {safety_saturation_time, "LocomotionParameters.safety_saturation_time"},
+      {safety_qp_failure_time, "LocomotionParameters.safety_qp_failure_time"},
+      {safety_sensor_fault_time, "LocomotionParameters.safety_sensor_fault_time"},
+      {safety_stale_time, "LocomotionParameters.safety_stale_time"},
+      {safety_upright_tilt, "LocomotionParameters.safety_upright_tilt"},
+      {safety_still_speed, "LocomotionParameters.safety_still_speed"},
+      {damping_kd, "LocomotionParameters.damping_kd"},
   };
   for (const auto& p : strictly_positive) detail::check_positive(p.value, p.name);
   for (int k = 0; k < 3; ++k) detail::check_positive(swing_kd(k), "LocomotionParameters.swing_kd");
@@ -50,6 +60,12 @@ void LocomotionParameters::validate(int n, int n_feet) const {
   detail::check_non_negative(touchdown_timeout_phase, "LocomotionParameters.touchdown_timeout_phase");
   detail::check_non_negative(load_time, "LocomotionParameters.load_time", "s");
   detail::check_range(haptic_enable_phase, 0.0, 1.0, "LocomotionParameters.haptic_enable_phase");
+  detail::check_range(safety_min_height_fraction, 0.0, 1.0, "LocomotionParameters.safety_min_height_fraction");
+  detail::check_range(damping_torque_fraction, 0.0, 1.0, "LocomotionParameters.damping_torque_fraction");
+  detail::check_non_negative(safety_velocity_margin, "LocomotionParameters.safety_velocity_margin");
+  for (const double t : {safety_height_time, safety_velocity_time, safety_position_time, safety_still_time}) {
+    detail::check_non_negative(t, "LocomotionParameters.safety_*_time", "s");
+  }
   detail::check_range(liftoff_min_stance_fraction, 0.0, 1.0,
                       "LocomotionParameters.liftoff_min_stance_fraction");
   if (min_stance_legs < 1 || min_stance_legs >= n_feet) {

@@ -33,6 +33,8 @@ void visit(const LocomotionController& c, V& v) {
   v.per_joint("dq_reference", n, [&](int j) { return c.joint_velocity_reference()(j); });
   v.per_joint("tau", n, [&](int j) { return c.torques()(j); });
   v.scalar("wbc_status", [&] { return static_cast<double>(c.wbc().status()); });
+  v.scalar("safety_reason", [&] { return static_cast<double>(c.safety_reason()); });
+  v.scalar("sensors_replaced", [&] { return static_cast<double>(c.sensors_replaced()); });
   v.scalar("time_total_us", [&] { return c.timings().total_us; });
   v.scalar("time_wpg_us", [&] { return c.timings().wpg_us; });
   v.scalar("time_wbc_us", [&] { return c.timings().wbc_us; });

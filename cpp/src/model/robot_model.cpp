@@ -32,7 +32,7 @@ struct RobotModel::Impl {
   std::vector<pinocchio::FrameIndex> foot_frame_ids;
   std::vector<std::string> joint_names;
   std::vector<std::string> foot_names;
-  Vector lower, upper, effort;
+  Vector lower, upper, effort, velocity;
   Vector a_zero;
   double mass = 0.0;
 };
@@ -63,6 +63,17 @@ static void build_checks(const pinocchio::Model& model, const std::vector<std::s
                              detail::join_names(frames));
     }
     const auto fid = model.getFrameId(name);
+    for (const auto other : impl.foot_frame_ids) {
+      if (other == fid) throw ModelError("foot frame '" + name + "' is given twice; each foot needs its own frame");
+    }
+    // A foot is the end of its chain: a frame that another frame hangs from (a link such as a
+    // calf, with the foot beyond it) is not one.
+    for (pinocchio::FrameIndex k = 0; k < model.frames.size(); ++k) {
+      if (k != fid && model.frames[k].parentFrame == fid) {
+        throw ModelError("frame '" + name + "' is not a foot: frame '" + model.frames[k].name +
+                         "' hangs from it (a foot is the last frame of its leg)");
+      }
+    }
     impl.foot_frame_ids.push_back(fid);
     std::vector<int> leg;
     for (const auto j : model.supports[model.frames[fid].parentJoint]) {
@@ -78,6 +89,7 @@ static void build_checks(const pinocchio::Model& model, const std::vector<std::s
   impl.lower = model.lowerPositionLimit.tail(n);
   impl.upper = model.upperPositionLimit.tail(n);
   impl.effort = model.effortLimit.tail(n);
+  impl.velocity = model.velocityLimit.tail(n);
   impl.a_zero = Vector::Zero(model.nv);
   double mass = 0.0;
   for (const auto& inertia : model.inertias) mass += inertia.mass();
@@ -146,6 +158,7 @@ double RobotModel::gravity() const { return impl_->model.gravity.linear().norm()
 const Vector& RobotModel::joint_position_lower() const { return impl_->lower; }
 const Vector& RobotModel::joint_position_upper() const { return impl_->upper; }
 const Vector& RobotModel::joint_torque_limit() const { return impl_->effort; }
+const Vector& RobotModel::joint_velocity_limit() const { return impl_->velocity; }
 
 int RobotModel::joint_index(const std::string& name) const {
   const auto& names = impl_->joint_names;
@@ -176,6 +189,23 @@ void RobotModel::update(const Eigen::Ref<const Eigen::Vector4d>& quat,
   detail::check_finite(omega, "omega_base_local");
   detail::check_vector(q_joints, n_joints(), "q_joints");
   detail::check_vector(v_joints, n_joints(), "v_joints");
+  if (omega.norm() > kMaxAngularSpeed) {
+    throw InvalidParameterError("omega_base_local must be below " + std::to_string(kMaxAngularSpeed) +
+                                " rad/s (no IMU reads more), got " + std::to_string(omega.norm()));
+  }
+  for (int j = 0; j < n_joints(); ++j) {
+    constexpr double turn = 2.0 * 3.14159265358979323846;
+    if (q_joints(j) < impl_->lower(j) - turn || q_joints(j) > impl_->upper(j) + turn) {
+      throw InvalidParameterError("q_joints[" + std::to_string(j) + "] (" + impl_->joint_names[j] + ") = " +
+                                  std::to_string(q_joints(j)) + " rad is more than a turn beyond the URDF's limits [" +
+                                  std::to_string(impl_->lower(j)) + ", " + std::to_string(impl_->upper(j)) + "]");
+    }
+    if (std::abs(v_joints(j)) > kMaxJointSpeed) {
+      throw InvalidParameterError("v_joints[" + std::to_string(j) + "] (" + impl_->joint_names[j] + ") = " +
+                                  std::to_string(v_joints(j)) + " rad/s is beyond any encoder's reading (" +
+                                  std::to_string(kMaxJointSpeed) + " rad/s)");
+    }
+  }
   update_unchecked(quat, omega, q_joints, v_joints);
 }
 

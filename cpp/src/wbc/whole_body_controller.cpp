@@ -1,5 +1,9 @@
 #include "legato/wbc/whole_body_controller.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "legato/core/checks.hpp"
 #include "legato/core/errors.hpp"
 #include "legato/core/timing.hpp"
@@ -11,6 +15,7 @@ const char* to_string(TickStatus status) {
     case TickStatus::Ok: return "ok";
     case TickStatus::Degraded: return "degraded";
     case TickStatus::Failed: return "failed";
+    case TickStatus::Clipped: return "clipped";
   }
   return "unknown";
 }
@@ -37,6 +42,15 @@ WholeBodyController::WholeBodyController(std::shared_ptr<RobotModel> model,
   tau_good_ = Vector::Zero(n);
   tau_full_ = Vector::Zero(layout_.nv);
   tau_full_good_ = Vector::Zero(layout_.nv);
+  tau_limit_ = model_->joint_torque_limit();
+  for (int j = 0; j < n; ++j) {
+    if (!(tau_limit_(j) > 0.0)) tau_limit_(j) = std::numeric_limits<double>::infinity();  // none
+  }
+}
+
+void WholeBodyController::set_clip_tolerance(double tolerance) {
+  detail::check_non_negative(tolerance, "clip tolerance", "N m");
+  clip_tolerance_ = tolerance;
 }
 
 std::shared_ptr<Task> WholeBodyController::task(const std::string& name) const {
@@ -84,14 +98,24 @@ TickStatus WholeBodyController::compute() {
   }
   if (ok) {
     x_ = x_candidate_;
-    tau_ = tau_full_.tail(model_->n_joints());  // actuated rows of Eq. 3
+    // Actuated rows of Eq. 3, within the effort limits.
+    clip_excess_ = 0.0;
+    for (int j = 0; j < model_->n_joints(); ++j) {
+      const double raw = tau_full_(6 + j);
+      tau_(j) = std::clamp(raw, -tau_limit_(j), tau_limit_(j));
+      clip_excess_ = std::max(clip_excess_, std::abs(raw - tau_(j)));
+    }
+    if (clip_excess_ > 0.0) ++clipped_ticks_;
     x_good_ = x_;
     tau_good_ = tau_;
     tau_full_good_ = tau_full_;
-    status_ = solved == hqp_.n_levels() ? TickStatus::Ok : TickStatus::Degraded;
+    status_ = solved < hqp_.n_levels()          ? TickStatus::Degraded
+              : clip_excess_ > clip_tolerance_ ? TickStatus::Clipped
+                                               : TickStatus::Ok;
   } else {
     x_ = x_good_;
     tau_ = tau_good_;
+    clip_excess_ = 0.0;
     tau_full_ = tau_full_good_;
     status_ = TickStatus::Failed;
   }

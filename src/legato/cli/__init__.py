@@ -11,12 +11,54 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 
 from legato.cli import run as run_cli
 from legato.cli import scenarios as scenarios_cli
 from legato.cli import tools
 from legato.cli.run import print_summary  # noqa: F401  (part of the CLI's API)
+
+
+class _Parser(argparse.ArgumentParser):
+    """Bad input is one line on stderr, exit status 2 (argparse's usage stays on --help)."""
+
+    def error(self, message):
+        self.exit(2, f"legato: error: {message}\n")
+
+
+def _seconds(low: float, strict: bool):
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
+        ok = math.isfinite(value) and (value > low if strict else value >= low) and value <= 86400.0
+        if not ok:
+            raise argparse.ArgumentTypeError(f"expected a finite number of seconds {'>' if strict else '>='} {low:g} "
+                                             f"(at most a day), got {text!r}")
+        return value
+    return parse
+
+
+def _number(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return value
+
+
+def _seed(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {text!r}")
+    return value
 
 
 def _stack(name: str) -> str:
@@ -29,29 +71,44 @@ def _stack(name: str) -> str:
 
 
 def main(argv=None) -> int:
-    p = argparse.ArgumentParser(prog="legato", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    sub = p.add_subparsers(dest="cmd", required=True)
+    """The `legato` command; bad input is one line on stderr and exit status 2, a fall (or a
+    safe mode, or a failed simulation) exit status 1."""
+    from legato.errors import LegatoError
+
+    args = _parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except LegatoError as exc:
+        print(f"legato: error: {exc}", file=sys.stderr)
+        return 2
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="legato", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
     d = sub.add_parser("demo", help="HyQ stands up and trots at 0.3 m/s in MuJoCo; writes the log and summary")
     d.add_argument("--robot", default="hyq")
-    d.add_argument("--duration", type=float, default=10.0)
+    d.add_argument("--duration", type=_seconds(0.0, True), default=10.0)
     d.add_argument("--log", default="runs/demo.npz")
     d.set_defaults(func=run_cli.demo_command)
     r = sub.add_parser("run", help="closed-loop simulation: stand up, then walk on command")
     r.add_argument("--robot", default="hyq", help="hyq, anymal_c or a profile .toml")
     r.add_argument("--stack", default="S1", type=_stack, help="S1 (weighted) or S3 (strict priorities)")
     r.add_argument("--backend", default="activeset")
-    r.add_argument("--gait", default="trot")
-    r.add_argument("--vx", type=float, default=0.0, help="forward velocity [m/s]")
-    r.add_argument("--vy", type=float, default=0.0, help="lateral velocity [m/s]")
-    r.add_argument("--yaw-rate", type=float, default=0.0, help="[rad/s]")
-    r.add_argument("--roll", type=float, default=0.0, help="base roll offset [rad]")
-    r.add_argument("--pitch", type=float, default=0.0, help="base pitch offset [rad]")
-    r.add_argument("--height", type=float, default=None, help="base height [m] (default: the profile's)")
-    r.add_argument("--duration", type=float, default=20.0, help="walking time [s], after the stand-up")
-    r.add_argument("--walk-start", type=float, default=3.0, help="when walking starts [s] (stand-up before)")
-    r.add_argument("--commands", help="command sequence file (.toml or .json; times after the walk start)")
-    r.add_argument("--seed", type=int, default=0)
-    r.add_argument("--noise", default="none", help="sensor noise: none or realistic")
+    r.add_argument("--gait", default=None, help="trot (default) or crawl, or a gait of the profile")
+    r.add_argument("--vx", type=_number, default=None, help="forward velocity [m/s] (default 0)")
+    r.add_argument("--vy", type=_number, default=None, help="lateral velocity [m/s] (default 0)")
+    r.add_argument("--yaw-rate", type=_number, default=None, help="[rad/s] (default 0)")
+    r.add_argument("--roll", type=_number, default=None, help="base roll offset [rad] (default 0)")
+    r.add_argument("--pitch", type=_number, default=None, help="base pitch offset [rad] (default 0)")
+    r.add_argument("--height", type=_number, default=None, help="base height [m] (default: the profile's)")
+    r.add_argument("--duration", type=_seconds(0.0, True), default=20.0, help="walking time [s], after the stand-up")
+    r.add_argument("--walk-start", type=_seconds(0.0, False), default=3.0,
+                   help="when walking starts [s] (stand-up before)")
+    r.add_argument("--commands", help="command sequence file (.toml or .json; times after the walk start); "
+                   "not combined with --gait, --vx, ...")
+    r.add_argument("--seed", type=_seed, default=0)
+    r.add_argument("--noise", default="none", choices=["none", "realistic"], help="sensor noise")
     r.add_argument("--start", default="lying", choices=["lying", "drop"])
     r.add_argument("--log", help="log path: .npz (default runs/ROBOT_STACK_TIME.npz) or a folder for CSV")
     r.add_argument("--viewer", action="store_true", help="MuJoCo's interactive viewer (needs a display)")
@@ -62,14 +119,14 @@ def main(argv=None) -> int:
     sc.add_argument("--list", action="store_true")
     sc.add_argument("--out", default="runs/scenarios")
     sc.add_argument("--video", action="store_true", help="MP4 from MuJoCo's offscreen renderer")
-    sc.add_argument("--duration", type=float, help="shorten to this walking time [s]")
+    sc.add_argument("--duration", type=_seconds(0.0, True), help="shorten to this walking time [s]")
     sc.add_argument("--stack", type=_stack)
     sc.set_defaults(func=scenarios_cli.scenario_command)
     ss = sub.add_parser("scenarios", help="every scenario and the terrain matrix in parallel; results table")
     ss.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
     ss.add_argument("--out", default="runs/scenarios")
     ss.add_argument("--only", choices=["all", "named", "matrix"], default="all")
-    ss.add_argument("--duration", type=float, help="shorten every scenario to this walking time [s]")
+    ss.add_argument("--duration", type=_seconds(0.0, True), help="shorten every scenario to this walking time [s]")
     ss.add_argument("--video", action="store_true")
     ss.set_defaults(func=scenarios_cli.scenarios_command)
     w = sub.add_parser("wbc-demo", help="HyQ standing: one WBC solve per stack")
@@ -87,8 +144,7 @@ def main(argv=None) -> int:
     b.set_defaults(func=tools.bench_command)
     c = sub.add_parser("cmake-prefix", help="CMAKE_PREFIX_PATH for a C++ program using legato::legato_core")
     c.set_defaults(func=tools.cmake_prefix_command)
-    args = p.parse_args(argv)
-    return args.func(args)
+    return p
 
 
 if __name__ == "__main__":

@@ -9,30 +9,53 @@ import sys
 import time
 from pathlib import Path
 
+#: The motion options of `legato run`, which --commands replaces (they may not be combined).
+MOTION_OPTIONS = ("gait", "vx", "vy", "yaw_rate", "roll", "pitch", "height")
+
 
 def noise_model(name: str):
+    from legato.errors import InvalidParameterError
     from legato.sim.runner import SensorNoise
 
     if name == "none":
         return SensorNoise()
     if name == "realistic":
         return SensorNoise.realistic()
-    raise SystemExit(f"--noise must be 'none' or 'realistic', got {name!r}")
+    raise InvalidParameterError(f"noise must be 'none' or 'realistic', got {name!r}")
+
+
+def check_writable(out: Path) -> None:
+    """The log's place can be written, before a run of minutes finds out that it cannot."""
+    from legato.errors import InvalidParameterError
+
+    folder = out if out.suffix == "" else out.parent
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe = folder / f".legato-write-test-{os.getpid()}"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as exc:
+        raise InvalidParameterError(f"cannot write the log to {str(out)!r}: {exc.strerror or exc}") from None
 
 
 def print_summary(log, out=None) -> None:
     out = out or sys.stdout
     s = log.summary
     mv, mc = s["mean_velocity"], s["mean_command"]
+    fall = f"YES at {s['fall_time_s']:.2f} s" if s["fell"] else "none"
     lines = [
-        f"== {log.robot}, stack {log.stack}: {s['duration_walking_s']:.1f} s walking",
+        f"== {log.robot}, stack {log.stack}: {s['duration_walking_s']:.1f} s walking"
+        + (f"  -- RUN FAILED: {s['failure']}" if s.get("failed") else ""),
         f"  distance           {s['distance_m']:.2f} m  (displacement x {s['displacement_xy_m'][0]:+.2f}, y {s['displacement_xy_m'][1]:+.2f} m)",
         f"  mean velocity      vx {mv['vx']:+.3f} m/s  vy {mv['vy']:+.3f} m/s  yaw rate {mv['yaw_rate']:+.3f} rad/s",
         f"  mean command       vx {mc['vx']:+.3f} m/s  vy {mc['vy']:+.3f} m/s  yaw rate {mc['yaw_rate']:+.3f} rad/s",
         f"  roll error         mean |e| {s['roll_error_rad']['mean_abs']:.4f} rad, max {s['roll_error_rad']['max_abs']:.4f} rad",
         f"  pitch error        mean |e| {s['pitch_error_rad']['mean_abs']:.4f} rad, max {s['pitch_error_rad']['max_abs']:.4f} rad",
         f"  height error       mean {s['height_error_m']['mean']:+.4f} m, max |e| {s['height_error_m']['max_abs']:.4f} m",
-        f"  falls              {'YES' if s['fell'] else 'none'} (non-foot contact ticks {s['non_foot_contact_ticks']})",
+        f"  falls              {fall} (non-foot contact ticks {s['non_foot_contact_ticks']})",
+        "  safety             " + (f"{s['safe_mode']} from {s['safe_mode_time_s']:.2f} s ({s['safe_mode_reason']})"
+                                     if s.get("safe_mode") else "no safe mode")
+        + (f"; {s['sensor_readings_replaced']} sensor readings replaced" if s.get("sensor_readings_replaced") else ""),
         f"  touch-downs        {s['touchdowns']} ({s['late_touchdowns']} ended by the timeout)",
         f"  controller / tick  median {s['controller_us']['median']:.1f} us, p99 {s['controller_us']['p99']:.1f} us, max {s['controller_us']['max']:.0f} us",
         f"  WBC                {s['wbc_degraded_ticks']} degraded, {s['wbc_failed_ticks']} failed ticks; {s['saturated_ticks']} ticks with a torque clipped",
@@ -42,15 +65,23 @@ def print_summary(log, out=None) -> None:
 
 
 def run_command(args) -> int:
+    from legato.errors import InvalidParameterError
     from legato.locomotion import make_locomotion
     from legato.sim.runner import CommandPoint, CommandSchedule, Simulation, load_commands
 
+    given = [f"--{name.replace('_', '-')}" for name in MOTION_OPTIONS if getattr(args, name) is not None]
     if args.commands:
+        if given:
+            raise InvalidParameterError(f"{', '.join(given)} cannot be combined with --commands (the command file "
+                                        "sets the motion)")
         schedule = load_commands(args.commands)
     else:
-        schedule = CommandSchedule([CommandPoint(t=0.0, vx=args.vx, vy=args.vy, yaw_rate=args.yaw_rate,
-                                                 roll=args.roll, pitch=args.pitch, height=args.height,
-                                                 gait=args.gait, walk=True)])
+        values = {name: getattr(args, name) for name in MOTION_OPTIONS}
+        values["gait"] = values["gait"] or "trot"
+        schedule = CommandSchedule([CommandPoint(t=0.0, walk=True, **{k: v for k, v in values.items() if v is not None})])
+    out = Path(args.log) if args.log else Path("runs") / f"{args.robot}_{args.stack}_{int(time.time())}.npz"
+    if not args.viewer:
+        check_writable(out)
     if args.viewer:
         if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
             print("legato run --viewer: no display (DISPLAY and WAYLAND_DISPLAY are unset); "
@@ -73,24 +104,31 @@ def run_command(args) -> int:
               f"{args.walk_start:.1f} s stand-up, seed {args.seed}", flush=True)
     log = sim.run(args.duration, schedule, walk_start=args.walk_start, progress=progress)
     print_summary(log)
-    out = Path(args.log) if args.log else Path("runs") / f"{sim.robot}_{sim.stack}_{int(time.time())}.npz"
     path = log.save(out)
     if out.suffix == ".npz":
         out.with_suffix(".json").write_text(json.dumps(log.summary, indent=2))
     print(f"  log                {path}  (format: README, 'Run logs')")
-    return 1 if log.summary["fell"] else 0
+    return exit_status(log.summary)
+
+
+def exit_status(summary: dict) -> int:
+    """1 when the run fell, failed (MuJoCo) or the supervisor sent the controller to a safe mode."""
+    return 1 if summary["fell"] or summary.get("failed") or summary.get("safe_mode") else 0
 
 
 def _run_viewer(sim, schedule, args) -> int:  # pragma: no cover - needs a display
     """Interactive: MuJoCo's viewer, real time; arrows set vx / vy, ',' '.' the yaw rate,
-    space stops, 't' / 'c' trot / crawl."""
+    space stops, 't' / 'c' trot / crawl, 'd' damping, 'p' passive, 'u' stand up (also out of a
+    safe mode, once the robot is upright or lying still)."""
     import mujoco.viewer
 
+    from legato.errors import StateError
     from legato.locomotion import command
 
     # The key callback runs on the viewer's thread and only edits this dict; the simulation
     # loop applies it (the viewer keeps its callback until exit: it must not hold the robot).
-    state = {"vx": args.vx, "vy": args.vy, "wz": args.yaw_rate, "gait": None, "changed": False}
+    state = {"vx": args.vx or 0.0, "vy": args.vy or 0.0, "wz": args.yaw_rate or 0.0, "gait": None,
+             "action": None, "changed": False}
 
     def key(keycode):
         step = 0.05
@@ -105,6 +143,12 @@ def _run_viewer(sim, schedule, args) -> int:  # pragma: no cover - needs a displ
             state["gait"] = "trot"
         elif keycode in (ord("C"), ord("c")):
             state["gait"] = "crawl"
+        elif keycode in (ord("D"), ord("d")):
+            state["action"] = "damp"
+        elif keycode in (ord("P"), ord("p")):
+            state["action"] = "passive"
+        elif keycode in (ord("U"), ord("u")):
+            state["action"] = "stand_up"
         state["changed"] = True
 
     with mujoco.viewer.launch_passive(sim.model, sim.data, key_callback=key) as v:
@@ -117,6 +161,14 @@ def _run_viewer(sim, schedule, args) -> int:  # pragma: no cover - needs a displ
                 if state["gait"]:
                     s.ctrl.set_gait(state["gait"])
                     state["gait"] = None
+                if state["action"]:
+                    action, state["action"] = state["action"], None
+                    try:
+                        getattr(s.ctrl, action)()
+                        if action == "stand_up":
+                            s.ctrl.start_walking()
+                    except StateError as exc:
+                        print(f"legato: {exc}", file=sys.stderr)
             if k % 16 == 0:
                 v.sync()
                 lag = k * s.dt - (time.perf_counter() - wall0)
@@ -134,7 +186,7 @@ def _run_viewer(sim, schedule, args) -> int:  # pragma: no cover - needs a displ
 
 def demo_command(args) -> int:
     ns = argparse.Namespace(robot=args.robot, stack="S1", backend="activeset", seed=0, noise="none",
-                            start="lying", gait="trot", vx=0.3, vy=0.0, yaw_rate=0.0, roll=0.0, pitch=0.0,
+                            start="lying", gait="trot", vx=0.3, vy=None, yaw_rate=None, roll=None, pitch=None,
                             height=None, duration=args.duration, walk_start=3.0, commands=None,
                             viewer=False, quiet=False, log=args.log)
     return run_command(ns)

@@ -27,7 +27,7 @@ def scenario_command(args) -> int:
     if sc.table3:
         print(table3_markdown(m))
     print(f"  run directory: {m['run_dir']}")
-    return 1 if m["falls"] else 0
+    return 1 if m["falls"] or m.get("failed") or m.get("safe_mode") else 0
 
 
 def scenarios_command(args) -> int:

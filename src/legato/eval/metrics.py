@@ -138,6 +138,11 @@ def compute_metrics(log, feet=None, labels=("LF", "RH")) -> dict:
     m["displacement_m"] = float(np.linalg.norm(qpos[-1, :2] - qpos[i0, :2]))
     m["progress_x_m"] = float(qpos[-1, 0] - qpos[i0, 0])
     m["falls"] = int(bool(s.get("fell")))
+    m["failed"] = bool(s.get("failed"))
+    m["failure"] = s.get("failure")
+    m["safe_mode"] = s.get("safe_mode")
+    m["safe_mode_reason"] = s.get("safe_mode_reason")
+    m["safe_mode_time_s"] = s.get("safe_mode_time_s")
     m["fall_time_s"] = s.get("fall_time_s")
     m["controller_us"] = dict(s["controller_us"])
     m["real_time_factor"] = s["real_time_factor"]

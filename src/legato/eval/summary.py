@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from legato._core import LocomotionMode, TickStatus
+from legato._core import LocomotionMode, SafetyReason, TickStatus
 from legato.eval.metrics import base_velocity_horizontal, quat_wxyz_to_rpy, support_height
 
 __all__ = ["summarize", "FALL_TILT_RAD"]
@@ -27,8 +27,12 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, wall, stats) -> di
     mode, status = c[:, col("mode")], c[:, col("wbc_status")]
     rpy = quat_wxyz_to_rpy(qpos[:, 3:7])
     walk = t >= walk_start
+    if not walk.any():  # the run ended (a MuJoCo failure) before the walk start
+        walk = np.ones_like(walk)
     # Skip the first second of walking: the command ramps in and the first steps start.
     steady = t >= walk_start + min(1.0, 0.25 * (t[-1] - walk_start))
+    if not steady.any():
+        steady = walk
     vx_h, vy_h, wz = base_velocity_horizontal(qpos, qvel)
     i0 = np.argmax(walk)
     disp = qpos[-1, :2] - qpos[i0, :2]
@@ -42,6 +46,14 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, wall, stats) -> di
     height_err = support_height(arrays) - c[:, col("height_reference")]
     height_err = np.where(np.isfinite(height_err), height_err, 0.0)
     mean_cmd = cmd[steady].mean(axis=0)
+    # The first safe mode the controller entered, why, and when (s after the walk start).
+    safe = np.nonzero(np.isin(mode, [LocomotionMode.DAMPING.value, LocomotionMode.PASSIVE.value]))[0]
+    safe_mode = safe_reason = safe_time = None
+    if safe.size:
+        i = safe[0]
+        safe_mode = LocomotionMode(int(mode[i])).name.lower()
+        safe_reason = SafetyReason(int(c[i, col("safety_reason")])).name.lower()
+        safe_time = float(t[i] - walk_start)
     return {
         "duration_walking_s": float(t[-1] - walk_start + dt),
         "distance_m": float(np.linalg.norm(disp)),
@@ -56,6 +68,10 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, wall, stats) -> di
         "height_error_m": _stats(height_err[steady]),
         "fell": bool(falls),
         "fall_time_s": float(t[fall_ticks[0]] - walk_start) if falls else None,
+        "safe_mode": safe_mode,
+        "safe_mode_reason": safe_reason,
+        "safe_mode_time_s": safe_time,
+        "sensor_readings_replaced": int(c[:, col("sensors_replaced")].sum()),
         "non_foot_contact_ticks": int((non_foot[walk] > 0).sum()),
         "trunk_contact_ticks": int((trunk[walk] > 0).sum()),
         "stood_up": bool(stood[walk].all()),

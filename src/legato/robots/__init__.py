@@ -71,10 +71,16 @@ def load_profile(name_or_path: str | Path) -> RobotProfile:
             f"unknown robot {str(name_or_path)!r}; known robots are {available_robots()} "
             "(or give the path of a profile file)"
         )
-    data = tomllib.loads(path.read_text())
+    try:
+        data = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise ModelError(f"profile {path.name} is not valid TOML: {exc}") from None
+    _check_profile(data, path)
     urdf = Path(data["urdf_path"])
     if "urdf_package" in data:
         urdf = robots_dir() / data["urdf_package"] / urdf
+    elif not urdf.is_absolute():
+        urdf = path.parent / urdf  # relative to the profile, not to the current directory
     posture = np.asarray(data["nominal_posture"], dtype=float)
     if posture.shape != (len(data["joints"]),):
         raise ModelError(
@@ -87,8 +93,8 @@ def load_profile(name_or_path: str | Path) -> RobotProfile:
         feet=list(data["feet"]),
         joints=list(data["joints"]),
         nominal_posture=posture,
-        base_height=float(data["base_height"]),
-        torque_limit=float(data["torque_limit"]),
+        base_height=float(data.get("base_height", 0.0)),
+        torque_limit=float(data.get("torque_limit", 0.0)),
         joint_acceleration_limit=float(data["joint_acceleration_limit"]),
         friction=float(data["friction"]),
         gains=dict(data.get("gains", {})),
@@ -96,6 +102,38 @@ def load_profile(name_or_path: str | Path) -> RobotProfile:
         gaits={k: dict(v) for k, v in data.get("gaits", {}).items()},
         rest_posture=_posture(data, "rest_posture", path) if "rest_posture" in data else None,
     )
+
+
+#: A profile's keys: (type, required). [locomotion], [gains] and [gaits.NAME] are tables.
+_PROFILE_KEYS = {
+    "name": (str, True), "urdf_path": (str, True), "urdf_package": (str, False), "feet": (list, True),
+    "joints": (list, True), "nominal_posture": (list, True), "rest_posture": (list, False),
+    "joint_acceleration_limit": ((int, float), True), "friction": ((int, float), True),
+    "base_height": ((int, float), False), "torque_limit": ((int, float), False),
+    "locomotion": (dict, False), "gains": (dict, False), "gaits": (dict, False),
+}
+
+
+def _check_profile(data: dict, path: Path) -> None:
+    unknown = set(data) - set(_PROFILE_KEYS)
+    if unknown:
+        raise UnknownNameError(f"profile {path.name}: unknown keys {sorted(unknown)}; known keys are "
+                               f"{sorted(_PROFILE_KEYS)}")
+    for key, (kind, required) in _PROFILE_KEYS.items():
+        if key not in data:
+            if required:
+                raise ModelError(f"profile {path.name}: missing {key!r} (required keys: "
+                                 f"{sorted(k for k, (_, r) in _PROFILE_KEYS.items() if r)})")
+            continue
+        v = data[key]
+        if not isinstance(v, kind) or isinstance(v, bool):
+            raise ModelError(f"profile {path.name}: {key} must be a "
+                             f"{'number' if kind == (int, float) else kind.__name__}, got {v!r}")
+    for key in ("feet", "joints"):
+        if not all(isinstance(x, str) for x in data[key]) or not data[key]:
+            raise ModelError(f"profile {path.name}: {key} must be a non-empty list of names, got {data[key]!r}")
+        if len(set(data[key])) != len(data[key]):
+            raise ModelError(f"profile {path.name}: {key} names a frame twice: {data[key]!r}")
 
 
 def _posture(data: dict, key: str, path: Path) -> np.ndarray:

@@ -13,6 +13,7 @@ from __future__ import annotations
 import copy
 import dataclasses
 import json
+import math
 import platform
 import sys
 import time
@@ -55,13 +56,48 @@ class Scenario:
         if "name" not in d:
             raise InvalidParameterError(f"{source}: a scenario needs a name")
         s = cls(**copy.deepcopy(d))
-        if not (s.duration > 0):
-            raise InvalidParameterError(f"{source}: duration must be > 0 s, got {s.duration}")
+        s.validate(source)
+        return s
+
+    def validate(self, source: str = "scenario") -> None:
+        """Every field checked before a run (typed errors that name the scenario and the field):
+        numbers finite and in range, the stack's and the noise's names, the commands and the
+        disturbances as command files and Disturbance check them, the terrain as Terrain does."""
+        from legato.sim.commands import CommandPoint
+        from legato.sim.plant import Disturbance
+        from legato.sim.terrain import Terrain
+
+        def number(name, low, strict):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or \
+                    (v <= low if strict else v < low):
+                raise InvalidParameterError(f"{source}: {name} must be a finite number {'>' if strict else '>='} "
+                                            f"{low:g}, got {v!r}")
+
+        number("duration", 0.0, True)
+        number("walk_start", 0.0, False)
+        if not isinstance(self.seed, int) or isinstance(self.seed, bool) or self.seed < 0:
+            raise InvalidParameterError(f"{source}: seed must be a whole number >= 0, got {self.seed!r}")
+        for name in ("name", "robot", "description"):
+            if not isinstance(getattr(self, name), str):
+                raise InvalidParameterError(f"{source}: {name} must be a string, got {getattr(self, name)!r}")
+        if not isinstance(self.table3, bool):
+            raise InvalidParameterError(f"{source}: table3 must be true or false, got {self.table3!r}")
+        if self.noise not in ("none", "realistic"):
+            raise InvalidParameterError(f"{source}: noise must be 'none' or 'realistic', got {self.noise!r}")
         try:
-            s.stack = parse_stack_kind(str(s.stack)).name
+            self.stack = parse_stack_kind(str(self.stack)).name
         except UnknownNameError as exc:
             raise UnknownNameError(f"{source}: {exc}") from None
-        return s
+        for name, kind in (("terrain", dict), ("controller", dict), ("command", list), ("disturbance", list)):
+            if not isinstance(getattr(self, name), kind):
+                raise InvalidParameterError(f"{source}: {name} must be a {'table' if kind is dict else 'list of tables'}, "
+                                            f"got {getattr(self, name)!r}")
+        for i, c in enumerate(self.command):
+            CommandPoint.from_dict(c, f"{source}: command {i}")
+        for i, d in enumerate(self.disturbance):
+            Disturbance.from_dict(d, f"{source}: disturbance {i}")
+        Terrain.from_dict(self.terrain)
 
     def to_toml(self) -> str:
         """The scenario as TOML (written into each run directory)."""
@@ -174,8 +210,8 @@ def run_scenario(scenario: Scenario | str, out_dir: str | Path | None = "runs/sc
     noise = SensorNoise.realistic() if sc.noise == "realistic" else SensorNoise()
     controller = make_locomotion(sc.robot, stack=sc.stack, **sc.controller)
     sim = Simulation(sc.robot, controller, seed=sc.seed, noise=noise, terrain=terrain)
-    points = [CommandPoint(**c) for c in sc.command]
-    pushes = [Disturbance(**d) for d in sc.disturbance]
+    points = [CommandPoint.from_dict(c, f"{sc.name}: command {i}") for i, c in enumerate(sc.command)]
+    pushes = [Disturbance.from_dict(d, f"{sc.name}: disturbance {i}") for i, d in enumerate(sc.disturbance)]
     run_dir = None
     recorder = None
     if out_dir is not None:

@@ -9,11 +9,12 @@ payload, friction and a real-robot bridge plug into.
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import mujoco
 import numpy as np
 
-from legato.errors import InvalidParameterError
+from legato.errors import InvalidParameterError, UnknownNameError
 from legato.robots import RobotProfile
 from legato.sim.sensors import SensorNoise, Sensors
 from legato.sim.terrain import Terrain
@@ -26,15 +27,55 @@ __all__ = ["Disturbance", "Plant", "START_POSES"]
 START_POSES = ("lying", "drop")
 
 
+#: Largest disturbance accepted [N], [N m]: a hundred times a quadruped's weight, far beyond a push.
+MAX_FORCE, MAX_TORQUE = 1e5, 1e4
+
+
 @dataclasses.dataclass
 class Disturbance:
     """An external wrench on the trunk (at its centre of mass, in W) from `t` [s after the walk
-    start] for `duration` seconds."""
+    start] for `duration` seconds. Checked when made."""
 
     t: float
     duration: float
     force: tuple = (0.0, 0.0, 0.0)   #: [N]
     torque: tuple = (0.0, 0.0, 0.0)  #: [N m]
+
+    def __post_init__(self):
+        where = f"disturbance at t = {self.t!r}"
+        for name in ("t", "duration"):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
+                raise InvalidParameterError(f"{where}: {name} must be a finite number, got {v!r}")
+        if not self.duration > 0:
+            raise InvalidParameterError(f"{where}: duration must be > 0 s, got {self.duration!r}")
+        for name, bound in (("force", MAX_FORCE), ("torque", MAX_TORQUE)):
+            v = getattr(self, name)
+            try:
+                arr = np.asarray(v, dtype=float)
+            except (TypeError, ValueError):
+                raise InvalidParameterError(f"{where}: {name} must be 3 numbers (x, y, z in W), got {v!r}") from None
+            if arr.shape != (3,):
+                raise InvalidParameterError(f"{where}: {name} must be 3 numbers (x, y, z in W), got {v!r}")
+            if not np.all(np.isfinite(arr)) or np.abs(arr).max() > bound:
+                raise InvalidParameterError(f"{where}: {name} must be finite and within +-{bound:g}, got {v!r}")
+            setattr(self, name, tuple(float(x) for x in arr))
+
+    @classmethod
+    def from_dict(cls, entry, where: str = "disturbance") -> Disturbance:
+        if not isinstance(entry, dict):
+            raise InvalidParameterError(f"{where} must be a table (t, duration, force, torque), got {entry!r}")
+        fields = [f.name for f in dataclasses.fields(cls)]
+        unknown = set(entry) - set(fields)
+        if unknown:
+            raise UnknownNameError(f"{where} has unknown keys {sorted(unknown)}; known keys are {sorted(fields)}")
+        missing = {"t", "duration"} - set(entry)
+        if missing:
+            raise InvalidParameterError(f"{where} needs {sorted(missing)}")
+        try:
+            return cls(**entry)
+        except InvalidParameterError as exc:
+            raise InvalidParameterError(f"{where}: {exc}") from None
 
 
 class Plant:
@@ -126,6 +167,31 @@ class Plant:
 
     def step(self) -> None:
         mujoco.mj_step(self.model, self.data)
+
+    #: MuJoCo's warnings that end a run: the simulation became unstable and MuJoCo reset it, or
+    #: it was handed non-finite state or controls.
+    FATAL_WARNINGS = ("mjWARN_BADQACC", "mjWARN_BADQPOS", "mjWARN_BADQVEL", "mjWARN_BADCTRL")
+
+    def warnings(self) -> dict:
+        """MuJoCo's warning counters that are not zero, by name."""
+        out = {}
+        for name, w in mujoco.mjtWarning.__members__.items():
+            if name == "mjNWARNING":
+                continue
+            n = int(self.data.warning[int(w)].number)
+            if n:
+                out[name] = n
+        return out
+
+    def failure(self) -> str | None:
+        """Why the simulation can no longer be trusted (a fatal MuJoCo warning), or None."""
+        bad = {k: v for k, v in self.warnings().items() if k in self.FATAL_WARNINGS}
+        if not bad:
+            return None
+        words = {"mjWARN_BADQACC": "unstable accelerations, MuJoCo reset the state",
+                 "mjWARN_BADQPOS": "non-finite or huge positions", "mjWARN_BADQVEL": "non-finite or huge velocities",
+                 "mjWARN_BADCTRL": "non-finite controls"}
+        return "MuJoCo: " + "; ".join(f"{words[k]} ({k})" for k in bad)
 
     # ------------------------------------------------------------------ ground truth
     def contact_forces(self) -> np.ndarray:

@@ -13,6 +13,7 @@ a :class:`CommandSchedule`. Runs are deterministic for a given seed.
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 
 import mujoco
@@ -29,6 +30,9 @@ from legato.sim.runlog import RunLog, RunRecorder
 from legato.sim.sensors import SensorNoise
 from legato.sim.terrain import Terrain
 from legato.sim.urdf_to_mjspec import SimModelOptions
+
+#: The longest run [s]: a day of simulated time (its log would not fit in memory long before).
+MAX_DURATION_S = 86400.0
 
 __all__ = ["Simulation", "SensorNoise", "CommandPoint", "CommandSchedule", "Disturbance", "RunLog",
            "load_commands", "base_velocity_horizontal", "quat_wxyz_to_rpy", "support_height"]
@@ -82,13 +86,26 @@ class Simulation:
             stand_up_at: float = 0.2, log: bool = True, progress=None, viewer=None,
             disturbances=None) -> RunLog:
         """Simulates stand-up, then `duration` seconds from `walk_start` on under `schedule`
-        (times relative to the walk start). Returns the log and the summary."""
-        if not (duration > 0):
-            raise InvalidParameterError(f"duration must be > 0 s, got {duration}")
+        (times relative to the walk start). Returns the log and the summary. Every argument,
+        command and disturbance is checked before the first tick. A MuJoCo failure (an unstable
+        simulation that MuJoCo resets) ends the run there: the log stops at that tick and the
+        summary says `failed` with the reason."""
+        for name, value, low in (("duration", duration, 0.0), ("walk_start", walk_start, 0.0),
+                                 ("stand_up_at", stand_up_at, 0.0)):
+            if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value) or value < low \
+                    or (name == "duration" and value == 0):
+                raise InvalidParameterError(f"{name} must be a finite number {'> 0' if name == 'duration' else '>= 0'} s, "
+                                            f"got {value!r}")
+        if walk_start + duration > MAX_DURATION_S:
+            raise InvalidParameterError(f"a run lasts at most {MAX_DURATION_S:g} s, got {walk_start + duration:g}")
         if self._ran:
             raise InvalidParameterError("a Simulation runs once (the controller keeps its state); make a new one")
-        self._ran = True
         schedule = schedule or CommandSchedule.constant("trot")
+        schedule.validate(self.ctrl)
+        for d in disturbances or []:
+            if not isinstance(d, Disturbance):
+                raise InvalidParameterError(f"disturbances must be Disturbance objects, got {d!r}")
+        self._ran = True
         schedule.reset()
         plant, ctrl, dt = self.plant, self.ctrl, self.dt
         n_ticks = int(round((walk_start + duration) / dt))
@@ -113,6 +130,7 @@ class Simulation:
         read_sensors, apply_torques, record_state = plant.read_sensors, plant.apply_torques, plant.record_state
         state = schedule.state
         command_row = np.array([state[c] for c in COMMAND_KEYS])  # the command in force
+        failure = None
         wall0 = time.perf_counter()
         for k in range(n_ticks):
             if k == stand_tick:
@@ -134,12 +152,18 @@ class Simulation:
             if k % 10 == 0 and data.ncon:
                 contacts_log[k] = plant.non_foot_contacts(), plant.trunk_contacts()
             plant.step()
+            if data.time < (k + 0.5) * dt:  # MuJoCo reset the state: the run cannot go on
+                failure = plant.failure() or "MuJoCo reset the simulation"
+                n_ticks = k + 1
+                break
             if viewer is not None:
                 viewer(self, k)
             if progress is not None and k % report_every == 0:
                 progress(k * dt, n_ticks * dt)
         wall = time.perf_counter() - wall0
         t = np.arange(n_ticks) * dt
+        ctrl_times = ctrl_times[:n_ticks]
+        contacts_log = contacts_log[:n_ticks]
         meta = {
             "robot": self.robot, "stack": self.stack, "dt": dt, "walk_start": walk_start,
             "seed": self.seed, "noise": dataclasses.asdict(self.noise), "start": self.start,
@@ -148,15 +172,19 @@ class Simulation:
             "replaced_meshes": plant.sim.replaced_meshes, "dropped_inertials": plant.sim.dropped_inertials,
             "repaired_inertials": plant.sim.repaired_inertials,
             "terrain": self.terrain.to_dict(),
+            "mujoco_warnings": plant.warnings(),
         }
         stats = {"late_touchdowns": ctrl.late_touchdowns, "touchdowns": ctrl.touchdowns,
                  "saturated_ticks": ctrl.saturated_ticks}
+        failed = {"failed": failure is not None, "failure": failure}
         if not log:
             return RunLog(self.robot, self.stack, dt, walk_start, t, {}, {}, {
-                "wall_s": wall, "real_time_factor": n_ticks * dt / wall}, meta)
-        rec.arrays["non_foot_contacts"][:] = contacts_log
-        summary = summarize(t, rec.arrays, rec.columns, walk_start, dt, ctrl_times, wall, stats)
-        return RunLog(self.robot, self.stack, dt, walk_start, t, rec.arrays, rec.columns, summary, meta)
+                "wall_s": wall, "real_time_factor": n_ticks * dt / wall, **failed}, meta)
+        arrays = {k: v[:n_ticks] for k, v in rec.arrays.items()}
+        arrays["non_foot_contacts"][:] = contacts_log
+        summary = summarize(t, arrays, rec.columns, walk_start, dt, ctrl_times, wall, stats)
+        summary.update(failed)
+        return RunLog(self.robot, self.stack, dt, walk_start, t, arrays, rec.columns, summary, meta)
 
 
 def _legato_version() -> str:

@@ -8,8 +8,11 @@ run, all from one seeded generator (runs are reproducible).
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
+
+from legato.errors import InvalidParameterError
 
 __all__ = ["SensorNoise", "Sensors"]
 
@@ -24,6 +27,12 @@ class SensorNoise:
     q_std: float = 0.0           #: [rad]
     dq_std: float = 0.0          #: [rad/s]
     tau_std: float = 0.0         #: [N m]
+
+    def __post_init__(self):
+        for f in dataclasses.fields(self):
+            v = getattr(self, f.name)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or v < 0:
+                raise InvalidParameterError(f"SensorNoise.{f.name} must be a finite number >= 0, got {v!r}")
 
     @classmethod
     def realistic(cls) -> SensorNoise:

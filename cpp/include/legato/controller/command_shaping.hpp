@@ -21,6 +21,8 @@ class CommandShaper {
   /// The base height reference within height_rate.
   void shape_height(double target, const LocomotionParameters& p);
   void set_height(double height) { height_ = height; }
+  /// The twist in use back to zero (after a safe mode).
+  void stop() { twist_.setZero(); }
 
   const Eigen::Vector3d& twist() const { return twist_; }
   const Eigen::Vector3d& rpy_offset() const { return rpy_offset_; }

@@ -12,6 +12,7 @@
 #include "legato/controller/clik.hpp"
 #include "legato/controller/command_shaping.hpp"
 #include "legato/controller/parameters.hpp"
+#include "legato/controller/safety.hpp"
 #include "legato/estimation/base_height.hpp"
 #include "legato/estimation/contact_force.hpp"
 #include "legato/estimation/terrain_plane.hpp"
@@ -33,6 +34,8 @@ enum class LocomotionMode {
   Walking,      ///< the gait scheduler triggers swings; Standing again once asked to stop
   StandingDown, ///< joint references blend to the rest posture
   Down,         ///< holding the rest posture
+  Damping,      ///< safe mode: tau = -Kd dq, bounded (a fall, a fault, or damp())
+  Passive,      ///< safe mode: zero torques (passive())
 };
 const char* to_string(LocomotionMode mode);
 
@@ -57,7 +60,10 @@ class LocomotionController : private LegTransitionHandler {
 
   /// One control tick from the sensors: IMU quaternion (x, y, z, w) and gyro (base frame,
   /// rad/s), joint positions [rad], velocities [rad/s] and measured torques [N m]. Returns the
-  /// torques to apply (finite, within the URDF's effort limits). Checks its inputs.
+  /// torques to apply: finite, within the URDF's effort limits, whatever the values. Throws only
+  /// for wrong sizes (DimensionError); a non-finite or absurd reading is replaced by the last
+  /// good one (sensors_replaced()), and the supervisor sends the controller to Damping on a
+  /// fall, a fault or readings bad for too long (safety_reason()).
   const Vector& update(const Eigen::Ref<const Eigen::Vector4d>& quat,
                        const Eigen::Ref<const Eigen::Vector3d>& gyro,
                        const Eigen::Ref<const Vector>& q, const Eigen::Ref<const Vector>& dq,
@@ -68,7 +74,9 @@ class LocomotionController : private LegTransitionHandler {
   const LocomotionCommand& command() const { return command_; }
   /// The twist in use: the command's, within the stride and acceleration limits.
   const Eigen::Vector3d& twist() const { return shaper_.twist(); }
-  void stand_up();    ///< from Idle, Down or StandingDown
+  /// From Idle, Down or StandingDown; from a safe mode only upright or lying still (else
+  /// StateError).
+  void stand_up();
   void stand_down();  ///< from Standing (or Walking: stops walking first)
   void start_walking();  ///< from Standing (or queued while StandingUp)
   void stop_walking();   ///< swings in flight finish, then Standing
@@ -76,12 +84,25 @@ class LocomotionController : private LegTransitionHandler {
   void set_gait(const std::string& name);
   /// Cycle time T [s] and duty factor of the current gait, now.
   void set_gait_timing(double cycle_time, double duty_factor);
+  /// Safe modes, from any mode: Damping (tau = -Kd dq, bounded) or Passive (zero torques).
+  void damp();
+  void passive();
+  /// Leaves a safe mode for Idle (zero torques, then stand_up()), only upright or lying still
+  /// (else StateError); from another mode, StateError.
+  void reset();
+  /// Whether a safe mode may be left now: upright, or lying still.
+  bool can_leave_safe_mode() const;
   /// New parameters, checked; those fixed at construction (dt, nominal_posture, rest_posture,
   /// torque_limits, center_footholds_on_com) must be unchanged (InvalidParameterError).
   void set_parameters(const LocomotionParameters& params);
 
   // --- state ---
   LocomotionMode mode() const { return mode_; }
+  bool in_safe_mode() const { return mode_ == LocomotionMode::Damping || mode_ == LocomotionMode::Passive; }
+  /// Why the controller entered its safe mode (None when not in one), and when [s of its time].
+  SafetyReason safety_reason() const { return safety_reason_; }
+  double safety_time() const { return safety_time_; }
+  int sensors_replaced() const { return screen_.replaced(); }  ///< readings replaced this tick
   StackKind stack_kind() const { return stack_kind_; }
   bool walk_requested() const { return walk_requested_; }
   double time() const { return time_; }
@@ -140,6 +161,10 @@ class LocomotionController : private LegTransitionHandler {
   void plan_swings();             // Sec. 3.2, 3.3: Eq. 19-29
   void set_task_references();     // Sec. 4, 5: gains, contacts and loading, orientation
   void apply_torques();           // Sec. 2: the WBC's torques, within the effort limits
+  void supervise();               // safety.hpp: the checks; a trip sends the controller to Damping
+  void safe_torques();            // Damping or Passive
+  void enter_safe_mode(LocomotionMode mode, SafetyReason reason);
+  void require_leavable(const char* what) const;
   // Fig. 5's transitions, from the leg state machines.
   void on_touchdown(int leg, bool timed_out) override;
   void on_liftoff(int leg) override;
@@ -179,7 +204,12 @@ class LocomotionController : private LegTransitionHandler {
   bool yaw_initialized_ = false;
   Eigen::Vector3d rpy_ref_ = Eigen::Vector3d::Zero();
   double hip_radius_ = 0.0;  ///< largest horizontal hip distance from the base [m]
-  // Sensors and output.
+  // Safety.
+  SensorScreen screen_;
+  Supervisor supervisor_;
+  SafetyReason safety_reason_ = SafetyReason::None;
+  double safety_time_ = 0.0;
+  // Sensors (screened) and output.
   Vector q_, dq_, tau_meas_, tau_, tau_limit_, kp_, kd_;
   int saturated_ = 0;
   int log_size_ = 0;

@@ -83,6 +83,28 @@ struct LocomotionParameters {
   double terrain_filter_time = 0.3;       ///< [s]
   double terrain_max_inclination = 0.35;  ///< [rad], the estimate is clamped to this
 
+  // --- The supervisor (controller/safety.hpp). A check that trips sends the controller to
+  // Damping. The thresholds leave headroom over what 38 normal runs reached (README, "Safety").
+  bool safety_supervisor = true;            ///< false: no checks (readings are still screened)
+  double safety_max_tilt = 1.0;             ///< |roll| or |pitch| [rad] (normal runs: 0.22)
+  double safety_min_height_fraction = 0.5;  ///< of nominal_height, standing (normal: 0.81)
+  double safety_height_time = 0.02;         ///< ... for this long [s]
+  double safety_no_contact_time = 0.25;     ///< no foot detected, standing [s] (normal: 0.016)
+  double safety_velocity_margin = 1.0;      ///< trip above (1 + margin) x the URDF's velocity limit
+  double safety_velocity_time = 0.05;       ///< ... for this long [s]
+  double safety_position_margin = 0.3;      ///< trip beyond the URDF's limits by this [rad] (normal: 0.11)
+  double safety_position_time = 0.05;       ///< ... for this long [s]
+  double safety_saturation_time = 0.5;      ///< a torque at its effort limit this long [s] (normal: 0.2)
+  double safety_qp_failure_time = 0.05;     ///< consecutive FAILED ticks [s]
+  double safety_sensor_fault_time = 0.02;   ///< readings replaced (non-finite, absurd) this long [s]
+  double safety_stale_time = 0.1;           ///< readings unchanged bit for bit this long [s]
+  double damping_kd = 5.0;                  ///< Damping's joint damping [N m s/rad]: tau = -Kd dq
+  double damping_torque_fraction = 0.3;     ///< Damping's torques within this fraction of the limits
+  /// A safe mode is left (reset(), stand_up()) only upright (|roll|, |pitch| below this [rad]) ...
+  double safety_upright_tilt = 0.5;
+  double safety_still_speed = 0.5;  ///< ... or lying still: every joint and the gyro below [rad/s]
+  double safety_still_time = 0.5;   ///< ... for this long [s]
+
   /// Throws InvalidParameterError naming the field, its domain and the value, for a model of
   /// n joints and n_feet feet.
   void validate(int n_joints, int n_feet) const;

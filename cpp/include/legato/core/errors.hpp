@@ -49,4 +49,11 @@ class StackError : public Error {
   using Error::Error;
 };
 
+/// A request that the controller's state does not allow (leaving a safe mode while the robot is
+/// neither upright nor lying still).
+class StateError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace legato

@@ -23,6 +23,8 @@ namespace legato {
 
 class RobotModel {
  public:
+  static constexpr double kMaxJointSpeed = 1000.0;   ///< [rad/s], beyond any encoder's reading
+  static constexpr double kMaxAngularSpeed = 100.0;  ///< [rad/s], beyond any IMU's range
   /// Builds the model from a URDF file with a free-flyer root joint.
   /// @param foot_frames names of the foot frames (point contacts), in the order Legato uses.
   static std::shared_ptr<RobotModel> from_urdf_file(const std::string& urdf_path,
@@ -49,9 +51,13 @@ class RobotModel {
   const Vector& joint_position_lower() const;  ///< [rad] from the URDF
   const Vector& joint_position_upper() const;  ///< [rad]
   const Vector& joint_torque_limit() const;    ///< [N m], the URDF's effort limits
+  const Vector& joint_velocity_limit() const;  ///< [rad/s], the URDF's velocity limits
 
   // ---- per tick ----
-  /// Evaluates every quantity below at the measured state. Checks sizes and finiteness.
+  /// Evaluates every quantity below at the measured state. Checks sizes, finiteness and
+  /// plausibility: a joint more than a turn beyond its URDF limits, a joint velocity above
+  /// kMaxJointSpeed or an angular velocity above kMaxAngularSpeed raises InvalidParameterError
+  /// (no sensor reads those; the locomotion controller screens such readings instead).
   /// @param quat_base_to_world IMU orientation quaternion (x, y, z, w), normalized here
   /// @param omega_base_local gyro, base angular velocity in the base frame [rad/s]
   /// @param q_joints joint positions [rad]; @param v_joints joint velocities [rad/s]

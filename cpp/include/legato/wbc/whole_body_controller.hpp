@@ -23,6 +23,8 @@ enum class TickStatus {
   Failed,    ///< level 0 failed or the result was not finite: the output is the last good one
              ///< (torques, accelerations and forces of the last Ok or Degraded tick; zero torques
              ///< before the first)
+  Clipped,   ///< every level solved, but torques beyond the URDF's effort limits were clipped by
+             ///< more than clip_tolerance(): the applied torques do not realize x*
 };
 const char* to_string(TickStatus status);
 
@@ -58,8 +60,16 @@ class WholeBodyController {
   Eigen::Ref<const Vector> contact_forces() const {  ///< F* in W, 3 per foot [N]
     return x_.tail(3 * layout_.n_feet);
   }
-  const Vector& torques() const { return tau_; }  ///< tau* (n) [N m], Eq. 3
-  /// Generalized forces M qdd* + h - Jc^T F*, all nv rows (the first six ~0 by Eq. 4).
+  /// tau* (n) [N m], Eq. 3, within the URDF's effort limits (clipped; see clip_excess()).
+  const Vector& torques() const { return tau_; }
+  /// The largest change the clipping made to a torque this tick [N m] (0: none).
+  double clip_excess() const { return clip_excess_; }
+  int clipped_ticks() const { return clipped_ticks_; }  ///< ticks with a torque clipped
+  /// A clip larger than this [N m] makes the tick's status Clipped (default 0.01 N m).
+  void set_clip_tolerance(double tolerance);
+  double clip_tolerance() const { return clip_tolerance_; }
+  /// Generalized forces M qdd* + h - Jc^T F*, all nv rows (the first six ~0 by Eq. 4), before
+  /// the clipping of the torques.
   const Vector& generalized_forces() const { return tau_full_; }
   const TickTimings& timings() const { return timings_; }
   int ticks() const { return ticks_; }
@@ -82,7 +92,9 @@ class WholeBodyController {
   HierarchicalQp hqp_;
   std::vector<Task*> tasks_;
   std::vector<Constraint*> constraints_;
-  Vector x_, x_candidate_, tau_, tau_full_;
+  Vector x_, x_candidate_, tau_, tau_full_, tau_limit_;
+  double clip_excess_ = 0.0, clip_tolerance_ = 0.01;
+  int clipped_ticks_ = 0;
   Vector x_good_, tau_good_, tau_full_good_;
   TickStatus status_ = TickStatus::Failed;
   TickTimings timings_;
