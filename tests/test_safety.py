@@ -310,6 +310,15 @@ def test_model_and_parameter_errors(tmp_path):
     typo.write_text('fet = ["x"]\n' + (robots._HERE / "hyq.toml").read_text())
     with pytest.raises(errors.UnknownNameError, match="unknown keys \\['fet'\\]"):
         legato.load_profile(typo)
+    # Every [locomotion] key is a LocomotionParameters field (the supervisor's too), or an error.
+    text = (robots._HERE / "hyq.toml").read_text().replace("[locomotion]\n", "[locomotion]\nsafety_max_tilt = 0.7\n")
+    good = tmp_path / "good.toml"
+    good.write_text(text.replace('urdf_package = "hyq_description"\nurdf_path = "robots/hyq_no_sensors.urdf"',
+                                 f'urdf_path = "{profile.urdf}"'))
+    assert legato.make_locomotion(str(good)).parameters.safety_max_tilt == 0.7
+    good.write_text(good.read_text().replace("safety_max_tilt", "contact_treshold"))
+    with pytest.raises(errors.UnknownNameError, match="\\[locomotion\\]: unknown locomotion parameter 'contact_treshold'"):
+        legato.make_locomotion(str(good))
 
 
 def test_summary_records_the_safe_mode(tmp_path):

@@ -21,16 +21,16 @@ from legato._core import (
     parse_stack_kind,
     with_changes,
 )
-from legato.errors import InvalidParameterError
+from legato.errors import InvalidParameterError, UnknownNameError
 from legato.robots import RobotProfile, load_robot
 
 __all__ = ["make_locomotion", "profile_gaits", "locomotion_parameters", "command"]
 
 _GAIT_FACTORIES = {"trot": Gait.trot, "crawl": Gait.crawl}
-#: [locomotion] keys of a profile that are LocomotionParameters fields.
-_PROFILE_LOCOMOTION_KEYS = ("contact_threshold", "step_height", "clik_gain", "nominal_height", "stand_up_time",
-                            "stand_down_time", "reach_depth", "touchdown_timeout_phase", "load_time",
-                            "haptic_enable_phase", "yaw_tracking_window")
+#: [locomotion] keys of a profile that are the simulation's, not the controller's.
+SIMULATION_KEYS = ("armature",)
+#: [gains] keys of a profile (Sec. 5): LocomotionParameters fields.
+GAIN_KEYS = ("stance_kp", "stance_kd", "swing_kp", "swing_kd", "orientation_kp", "orientation_kd")
 
 
 def profile_gaits(profile: RobotProfile) -> list[Gait]:
@@ -59,22 +59,19 @@ def profile_gaits(profile: RobotProfile) -> list[Gait]:
 
 
 def locomotion_parameters(profile: RobotProfile, **overrides) -> LocomotionParameters:
-    """LocomotionParameters from a profile's [locomotion] and [gains] sections, then `overrides`."""
-    p = LocomotionParameters()
-    loco = profile.locomotion
-    for key in _PROFILE_LOCOMOTION_KEYS:
-        if key in loco:
-            setattr(p, key, float(loco[key]))
+    """LocomotionParameters from a profile's [locomotion] section (any LocomotionParameters field,
+    the supervisor's thresholds among them) and [gains] section, then `overrides`. A key that is
+    no field is an error that names it."""
+    loco = {k: v for k, v in profile.locomotion.items() if k not in SIMULATION_KEYS}
+    unknown = [k for k in profile.gains if k not in GAIN_KEYS]
+    if unknown:
+        raise UnknownNameError(f"profile {profile.name}: unknown [gains] keys {unknown}; known keys are {list(GAIN_KEYS)}")
+    try:
+        p = with_changes(LocomotionParameters(), **loco, **profile.gains)
+    except UnknownNameError as exc:
+        raise UnknownNameError(f"profile {profile.name}, [locomotion]: {exc}") from None
     if "reach_depth" not in loco:
         p.reach_depth = p.step_height
-    g = profile.gains
-    p.stance_kp = float(g.get("stance_kp", p.stance_kp))
-    p.stance_kd = float(g.get("stance_kd", p.stance_kd))
-    p.swing_kp = float(g.get("swing_kp", p.swing_kp))
-    if "swing_kd" in g:
-        p.swing_kd = np.asarray(g["swing_kd"], dtype=float)
-    p.orientation_kp = float(g.get("orientation_kp", p.orientation_kp))
-    p.orientation_kd = float(g.get("orientation_kd", p.orientation_kd))
     p.joint_acceleration_limit = profile.joint_acceleration_limit
     p.nominal_posture = np.asarray(profile.nominal_posture, dtype=float)
     if profile.rest_posture is not None:

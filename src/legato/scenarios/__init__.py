@@ -153,7 +153,11 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     if not path.is_file():
         raise UnknownNameError(f"unknown scenario {text!r}; scenarios are {available_scenarios()} and "
                                "matrix/ROBOT-TERRAIN-STACK (or give a .toml path)")
-    return Scenario.from_dict(tomllib.loads(path.read_text()), path.name)
+    try:
+        data = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise InvalidParameterError(f"scenario {path.name} is not valid TOML: {exc}") from None
+    return Scenario.from_dict(data, path.name)
 
 
 #: The matrix's walking: a trot at 0.2 m/s straight ahead (over the terrain's features).

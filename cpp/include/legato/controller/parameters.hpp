@@ -90,8 +90,10 @@ struct LocomotionParameters {
   double safety_min_height_fraction = 0.5;  ///< of nominal_height, standing (normal: 0.81)
   double safety_height_time = 0.02;         ///< ... for this long [s]
   double safety_no_contact_time = 0.25;     ///< no foot detected, standing [s] (normal: 0.016)
-  double safety_velocity_margin = 1.0;      ///< trip above (1 + margin) x the URDF's velocity limit
-  double safety_velocity_time = 0.05;       ///< ... for this long [s]
+  /// Trip above (1 + margin) x the URDF's velocity limit (normal runs: 2.3 x in spikes; with
+  /// 1.0 and 50 ms, a push that ANYmal recovers from tripped it).
+  double safety_velocity_margin = 2.0;
+  double safety_velocity_time = 0.1;        ///< ... for this long [s]
   double safety_position_margin = 0.3;      ///< trip beyond the URDF's limits by this [rad] (normal: 0.11)
   double safety_position_time = 0.05;       ///< ... for this long [s]
   double safety_saturation_time = 0.5;      ///< a torque at its effort limit this long [s] (normal: 0.2)
