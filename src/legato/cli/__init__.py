@@ -27,28 +27,25 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"legato: error: {message}\n")
 
 
-def _seconds(low: float, strict: bool):
+def _number_type(what: str, low: float | None = None, strict: bool = False, high: float = math.inf):
+    """An argparse type: a finite number (of `what`) within the bounds, else argparse's error."""
     def parse(text: str) -> float:
         try:
             value = float(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
-        ok = math.isfinite(value) and (value > low if strict else value >= low) and value <= 86400.0
+            value = math.nan
+        ok = math.isfinite(value) and (low is None or (value > low if strict else value >= low)) and value <= high
         if not ok:
-            raise argparse.ArgumentTypeError(f"expected a finite number of seconds {'>' if strict else '>='} {low:g} "
-                                             f"(at most a day), got {text!r}")
+            bound = "" if low is None else f" {'>' if strict else '>='} {low:g}"
+            limit = "" if high == math.inf else f" (at most {high:g})"
+            raise argparse.ArgumentTypeError(f"expected a finite number of {what}{bound}{limit}, got {text!r}")
         return value
     return parse
 
 
-def _number(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
-    return value
+_seconds = _number_type("seconds", 0.0, strict=True, high=86400.0)
+_time = _number_type("seconds", 0.0, high=86400.0)
+_number = _number_type("SI units")
 
 
 def _seed(text: str) -> int:
@@ -88,7 +85,7 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="cmd", required=True, parser_class=_Parser)
     d = sub.add_parser("demo", help="HyQ stands up and trots at 0.3 m/s in MuJoCo; writes the log and summary")
     d.add_argument("--robot", default="hyq")
-    d.add_argument("--duration", type=_seconds(0.0, True), default=10.0)
+    d.add_argument("--duration", type=_seconds, default=10.0)
     d.add_argument("--log", default="runs/demo.npz")
     d.set_defaults(func=run_cli.demo_command)
     r = sub.add_parser("run", help="closed-loop simulation: stand up, then walk on command")
@@ -102,8 +99,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--roll", type=_number, default=None, help="base roll offset [rad] (default 0)")
     r.add_argument("--pitch", type=_number, default=None, help="base pitch offset [rad] (default 0)")
     r.add_argument("--height", type=_number, default=None, help="base height [m] (default: the profile's)")
-    r.add_argument("--duration", type=_seconds(0.0, True), default=20.0, help="walking time [s], after the stand-up")
-    r.add_argument("--walk-start", type=_seconds(0.0, False), default=3.0,
+    r.add_argument("--duration", type=_seconds, default=20.0, help="walking time [s], after the stand-up")
+    r.add_argument("--walk-start", type=_time, default=3.0,
                    help="when walking starts [s] (stand-up before)")
     r.add_argument("--commands", help="command sequence file (.toml or .json; times after the walk start); "
                    "not combined with --gait, --vx, ...")
@@ -119,14 +116,14 @@ def _parser() -> argparse.ArgumentParser:
     sc.add_argument("--list", action="store_true")
     sc.add_argument("--out", default="runs/scenarios")
     sc.add_argument("--video", action="store_true", help="MP4 from MuJoCo's offscreen renderer")
-    sc.add_argument("--duration", type=_seconds(0.0, True), help="shorten to this walking time [s]")
+    sc.add_argument("--duration", type=_seconds, help="shorten to this walking time [s]")
     sc.add_argument("--stack", type=_stack)
     sc.set_defaults(func=scenarios_cli.scenario_command)
     ss = sub.add_parser("scenarios", help="every scenario and the terrain matrix in parallel; results table")
     ss.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
     ss.add_argument("--out", default="runs/scenarios")
     ss.add_argument("--only", choices=["all", "named", "matrix"], default="all")
-    ss.add_argument("--duration", type=_seconds(0.0, True), help="shorten every scenario to this walking time [s]")
+    ss.add_argument("--duration", type=_seconds, help="shorten every scenario to this walking time [s]")
     ss.add_argument("--video", action="store_true")
     ss.set_defaults(func=scenarios_cli.scenarios_command)
     w = sub.add_parser("wbc-demo", help="HyQ standing: one WBC solve per stack")

@@ -13,7 +13,6 @@ from __future__ import annotations
 import copy
 import dataclasses
 import json
-import math
 import platform
 import sys
 import time
@@ -21,6 +20,7 @@ from pathlib import Path
 
 import tomllib
 
+from legato._checks import check_number
 from legato._core import parse_stack_kind
 from legato.errors import InvalidParameterError, UnknownNameError
 
@@ -67,15 +67,8 @@ class Scenario:
         from legato.sim.plant import Disturbance
         from legato.sim.terrain import Terrain
 
-        def number(name, low, strict):
-            v = getattr(self, name)
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or \
-                    (v <= low if strict else v < low):
-                raise InvalidParameterError(f"{source}: {name} must be a finite number {'>' if strict else '>='} "
-                                            f"{low:g}, got {v!r}")
-
-        number("duration", 0.0, True)
-        number("walk_start", 0.0, False)
+        check_number(self.duration, f"{source}: duration", 0.0, strict=True, unit="s")
+        check_number(self.walk_start, f"{source}: walk_start", 0.0, unit="s")
         if not isinstance(self.seed, int) or isinstance(self.seed, bool) or self.seed < 0:
             raise InvalidParameterError(f"{source}: seed must be a whole number >= 0, got {self.seed!r}")
         for name in ("name", "robot", "description"):

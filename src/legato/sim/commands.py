@@ -13,6 +13,7 @@ from pathlib import Path
 
 import tomllib
 
+from legato._checks import check_number, from_dict
 from legato.errors import InvalidParameterError, UnknownNameError
 from legato.locomotion import command as make_command
 
@@ -26,10 +27,6 @@ COMMAND_KEYS = ("vx", "vy", "yaw_rate", "roll", "pitch", "yaw", "height", "step_
 #: are booleans, `gait` a name.
 _NUMBERS = (*COMMAND_KEYS, "t", "cycle_time", "duty_factor")
 _BOOLS = ("walk", "stand_down")
-
-
-def _is_number(v) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool)
 
 
 @dataclasses.dataclass
@@ -59,8 +56,7 @@ class CommandPoint:
             v = getattr(self, name)
             if v is None:
                 continue
-            if not _is_number(v) or not math.isfinite(v):
-                raise InvalidParameterError(f"command at t = {self.t!r}: {name} must be a finite number, got {v!r}")
+            check_number(v, f"command at t = {self.t!r}: {name}")
         for name in _BOOLS:
             v = getattr(self, name)
             if v is not None and not isinstance(v, bool):
@@ -75,18 +71,7 @@ class CommandPoint:
     @classmethod
     def from_dict(cls, entry, where: str = "command") -> CommandPoint:
         """A point from a mapping (a command file's or a scenario's entry), every key checked."""
-        if not isinstance(entry, dict):
-            raise InvalidParameterError(f"{where} must be a table of keys (t, vx, gait, ...), got {entry!r}")
-        fields = [f.name for f in dataclasses.fields(cls)]
-        unknown = set(entry) - set(fields)
-        if unknown:
-            raise UnknownNameError(f"{where} has unknown keys {sorted(unknown)}; known keys are {sorted(fields)}")
-        if "t" not in entry:
-            raise InvalidParameterError(f"{where} has no time 't' [s after the walk start]")
-        try:
-            return cls(**entry)
-        except InvalidParameterError as exc:
-            raise InvalidParameterError(f"{where}: {exc}") from None
+        return from_dict(cls, entry, where, required=("t",))
 
 
 class CommandSchedule:

@@ -9,12 +9,12 @@ payload, friction and a real-robot bridge plug into.
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import mujoco
 import numpy as np
 
-from legato.errors import InvalidParameterError, UnknownNameError
+from legato._checks import check_number, from_dict
+from legato.errors import InvalidParameterError
 from legato.robots import RobotProfile
 from legato.sim.sensors import SensorNoise, Sensors
 from legato.sim.terrain import Terrain
@@ -43,12 +43,8 @@ class Disturbance:
 
     def __post_init__(self):
         where = f"disturbance at t = {self.t!r}"
-        for name in ("t", "duration"):
-            v = getattr(self, name)
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
-                raise InvalidParameterError(f"{where}: {name} must be a finite number, got {v!r}")
-        if not self.duration > 0:
-            raise InvalidParameterError(f"{where}: duration must be > 0 s, got {self.duration!r}")
+        check_number(self.t, f"{where}: t")
+        check_number(self.duration, f"{where}: duration", 0.0, strict=True, unit="s")
         for name, bound in (("force", MAX_FORCE), ("torque", MAX_TORQUE)):
             v = getattr(self, name)
             try:
@@ -63,19 +59,7 @@ class Disturbance:
 
     @classmethod
     def from_dict(cls, entry, where: str = "disturbance") -> Disturbance:
-        if not isinstance(entry, dict):
-            raise InvalidParameterError(f"{where} must be a table (t, duration, force, torque), got {entry!r}")
-        fields = [f.name for f in dataclasses.fields(cls)]
-        unknown = set(entry) - set(fields)
-        if unknown:
-            raise UnknownNameError(f"{where} has unknown keys {sorted(unknown)}; known keys are {sorted(fields)}")
-        missing = {"t", "duration"} - set(entry)
-        if missing:
-            raise InvalidParameterError(f"{where} needs {sorted(missing)}")
-        try:
-            return cls(**entry)
-        except InvalidParameterError as exc:
-            raise InvalidParameterError(f"{where}: {exc}") from None
+        return from_dict(cls, entry, where, required=("t", "duration"))
 
 
 class Plant:

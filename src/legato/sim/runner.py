@@ -13,12 +13,12 @@ a :class:`CommandSchedule`. Runs are deterministic for a given seed.
 from __future__ import annotations
 
 import dataclasses
-import math
 import time
 
 import mujoco
 import numpy as np
 
+from legato._checks import check_number
 from legato.errors import InvalidParameterError
 from legato.eval.metrics import base_velocity_horizontal, quat_wxyz_to_rpy, support_height
 from legato.eval.summary import summarize
@@ -90,12 +90,9 @@ class Simulation:
         command and disturbance is checked before the first tick. A MuJoCo failure (an unstable
         simulation that MuJoCo resets) ends the run there: the log stops at that tick and the
         summary says `failed` with the reason."""
-        for name, value, low in (("duration", duration, 0.0), ("walk_start", walk_start, 0.0),
-                                 ("stand_up_at", stand_up_at, 0.0)):
-            if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value) or value < low \
-                    or (name == "duration" and value == 0):
-                raise InvalidParameterError(f"{name} must be a finite number {'> 0' if name == 'duration' else '>= 0'} s, "
-                                            f"got {value!r}")
+        check_number(duration, "duration", 0.0, strict=True, unit="s")
+        check_number(walk_start, "walk_start", 0.0, unit="s")
+        check_number(stand_up_at, "stand_up_at", 0.0, unit="s")
         if walk_start + duration > MAX_DURATION_S:
             raise InvalidParameterError(f"a run lasts at most {MAX_DURATION_S:g} s, got {walk_start + duration:g}")
         if self._ran:

@@ -8,11 +8,10 @@ run, all from one seeded generator (runs are reproducible).
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import numpy as np
 
-from legato.errors import InvalidParameterError
+from legato._checks import check_number
 
 __all__ = ["SensorNoise", "Sensors"]
 
@@ -30,9 +29,7 @@ class SensorNoise:
 
     def __post_init__(self):
         for f in dataclasses.fields(self):
-            v = getattr(self, f.name)
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or v < 0:
-                raise InvalidParameterError(f"SensorNoise.{f.name} must be a finite number >= 0, got {v!r}")
+            check_number(getattr(self, f.name), f"SensorNoise.{f.name}", 0.0)
 
     @classmethod
     def realistic(cls) -> SensorNoise:
