@@ -46,7 +46,8 @@ void run(const char* urdf, int n, bool s3, const char* backend) {
       v[j] = 0.3 * N(rng);
     }
     const auto t0 = Clock::now();
-    ok += wbc.update(quat, omega, q, v) == TickStatus::Ok;
+    const TickStatus status = wbc.update(quat, omega, q, v);
+    ok += status == TickStatus::Ok || status == TickStatus::Clipped;  // solved (Clipped: at the limits)
     const auto t1 = Clock::now();
     if (i < 50) continue;  // warm-up
     const auto& t = wbc.timings();
@@ -56,7 +57,7 @@ void run(const char* urdf, int n, bool s3, const char* backend) {
     solve.push_back(t.qp_solve_us);
   }
   std::printf("%s [%s] C++ tick median %.1f us, p99 %.1f us, max %.1f us | model %.1f | build %.1f | "
-              "solve %.1f (p99 %.1f) | %d/%d ok\n",
+              "solve %.1f (p99 %.1f) | %d/%d solved\n",
               s3 ? "S3" : "S1", backend, percentile(total, 0.5), percentile(total, 0.99),
               percentile(total, 1.0), percentile(mod, 0.5), percentile(build, 0.5),
               percentile(solve, 0.5), percentile(solve, 0.99), ok, n);

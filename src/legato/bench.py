@@ -18,7 +18,7 @@ def bench_wbc(n_states: int = 3000, robot: str = "hyq", seed: int = 0, backend: 
         stances = [rng.permutation(4)[: rng.integers(2, 5)] for _ in range(n_states)]
         rows = []
         wbc = ctrl.wbc
-        ok = 0
+        ok = clipped = 0
         for i in range(n_states):
             for f in range(4):
                 ctrl.contacts.set_stance(f, f in stances[i])
@@ -29,13 +29,14 @@ def bench_wbc(n_states: int = 3000, robot: str = "hyq", seed: int = 0, backend: 
             t0 = time.perf_counter()
             status = wbc.update(quat, omega, q, v)
             t1 = time.perf_counter()
-            ok += status == TickStatus.OK
+            ok += status in (TickStatus.OK, TickStatus.CLIPPED)  # solved; CLIPPED: torques at the limits
+            clipped += status == TickStatus.CLIPPED
             t = wbc.timings
             rows.append(((t1 - t0) * 1e6, t.model_update_us, t.tasks_us + t.qp_build_us, t.qp_solve_us))
         a = np.array(rows[50:])  # skip warm-up
         results[stack] = dict(
             backend=backend,
-            ok=ok, n=n_states,
+            ok=ok, clipped=clipped, n=n_states,
             total=np.percentile(a[:, 0], [50, 99, 100]),
             model=np.percentile(a[:, 1], [50, 99, 100]),
             build=np.percentile(a[:, 2], [50, 99, 100]),
@@ -50,7 +51,8 @@ def print_bench(results: dict) -> None:
         print(
             f"{stack} [{r['backend']}] tick (from Python) median {tot[0]:.1f} us, p99 {tot[1]:.1f} us, max {tot[2]:.1f} us | "
             f"model median {mod[0]:.1f} us | tasks+QP build median {bld[0]:.1f} us | "
-            f"QP solve median {sol[0]:.1f} us, p99 {sol[1]:.1f} us | {r['ok']}/{r['n']} ticks ok"
+            f"QP solve median {sol[0]:.1f} us, p99 {sol[1]:.1f} us | {r['ok']}/{r['n']} ticks solved "
+            f"({r['clipped']} with torques clipped to the limits)"
         )
 
 
