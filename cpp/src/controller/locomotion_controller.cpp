@@ -147,10 +147,8 @@ void LocomotionController::stand_up() {
 }
 
 bool LocomotionController::can_leave_safe_mode() const {
-  const Eigen::Matrix3d& R = model_->rotation_base_to_world();
-  const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  const bool upright = std::abs(roll) < params_.safety_upright_tilt && std::abs(pitch) < params_.safety_upright_tilt;
-  return upright || supervisor_.still();
+  const Eigen::Vector2d tilt = roll_pitch(model_->rotation_base_to_world());
+  return tilt.cwiseAbs().maxCoeff() < params_.safety_upright_tilt || supervisor_.still();
 }
 
 void LocomotionController::require_leavable(const char* what) const {
@@ -424,12 +422,11 @@ void LocomotionController::set_task_references() {
 void LocomotionController::supervise() {
   const bool active = !(mode_ == LocomotionMode::Idle || in_safe_mode());
   const bool standing = mode_ == LocomotionMode::Standing || mode_ == LocomotionMode::Walking;
-  const Eigen::Matrix3d& R = model_->rotation_base_to_world();
-  const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  const Eigen::Vector2d tilt = roll_pitch(model_->rotation_base_to_world());
   int contacts = 0;
   for (int i = 0; i < nf_; ++i) contacts += legs_[i].contact ? 1 : 0;
   const SafetyReason reason =
-      supervisor_.check(*model_, screen_, params_, active, standing, roll, pitch, height_estimator_.estimate(),
+      supervisor_.check(*model_, screen_, params_, active, standing, tilt.x(), tilt.y(), height_estimator_.estimate(),
                         contacts, wbc_->status() == TickStatus::Failed, tau_);
   if (reason == SafetyReason::None) return;
   enter_safe_mode(LocomotionMode::Damping, reason);

@@ -33,6 +33,10 @@ inline Eigen::Matrix3d rotation_from_rpy(double roll, double pitch, double yaw) 
   Rx << 1, 0, 0, 0, cx, -sx, 0, sx, cx;
   return Rz * Ry * Rx;
 }
+/// Roll and pitch [rad] of a rotation R = Rz Ry Rx (the ZYX angles' first two).
+inline Eigen::Vector2d roll_pitch(const Eigen::Matrix3d& R) {
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0))};
+}
 inline Eigen::Quaterniond quaternion_from_rpy(double roll, double pitch, double yaw) {
   return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
