@@ -87,6 +87,7 @@ set(LEGATO_SOURCES
   cpp/src/controller/clik.cpp
   cpp/src/controller/safety.cpp
   cpp/src/controller/locomotion_controller.cpp
+  cpp/src/controller/safe_modes.cpp
   cpp/src/controller/run_log.cpp)
 
 add_library(legato_core ${LEGATO_SOURCES})
