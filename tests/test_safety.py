@@ -333,3 +333,25 @@ def test_summary_records_the_safe_mode(tmp_path):
     buf = io.StringIO()
     print_summary(log, buf)
     assert f"damping from {s['safe_mode_time_s']:.2f} s ({s['safe_mode_reason']})" in buf.getvalue()
+
+
+def test_passive_and_stand_down_from_the_api_while_walking():
+    """Zero torque is reachable from the API at any time; stand_down() does not leave a safe mode."""
+    sim = Simulation("anymal_c")
+    seen = {}
+
+    def operator(s, k):
+        if k == 4000:
+            s.ctrl.damp()
+            s.ctrl.stand_down()  # no way out of Damping but reset() / stand_up()
+        if k == 4001:
+            seen["after_stand_down"] = s.ctrl.mode
+        if k == 4500:
+            s.ctrl.passive()
+
+    log = sim.run(2.0, CommandSchedule(TROT), viewer=operator)
+    c, col = log.arrays["controller"], log.columns["controller"].index
+    tau = c[:, [col(f"tau_{j}") for j in range(12)]]
+    assert seen["after_stand_down"] == legato.LocomotionMode.DAMPING
+    assert np.all(tau[4502:] == 0.0)
+    assert log.summary["safe_mode"] == "damping" and log.summary["safe_mode_reason"] == "requested"
