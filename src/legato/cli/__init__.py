@@ -46,6 +46,8 @@ def _number_type(what: str, low: float | None = None, strict: bool = False, high
 _seconds = _number_type("seconds", 0.0, strict=True, high=86400.0)
 _time = _number_type("seconds", 0.0, high=86400.0)
 _number = _number_type("SI units")
+_positive = _number_type("SI units", 0.0, strict=True)
+_non_negative = _number_type("SI units", 0.0)
 
 
 def _seed(text: str) -> int:
@@ -107,6 +109,9 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--seed", type=_seed, default=0)
     r.add_argument("--noise", default="none", choices=["none", "realistic"], help="sensor noise")
     r.add_argument("--start", default="lying", choices=["lying", "drop"])
+    r.add_argument("--friction", type=_positive, default=None, help="ground friction coefficient (default 0.8)")
+    r.add_argument("--delay", type=_time, default=0.0, help="actuation delay [s], unknown to the controller")
+    r.add_argument("--payload", type=_non_negative, default=0.0, help="mass on the trunk [kg], unknown to the controller")
     r.add_argument("--log", help="log path: .npz (default runs/ROBOT_STACK_TIME.npz) or a folder for CSV")
     r.add_argument("--viewer", action="store_true", help="MuJoCo's interactive viewer (needs a display)")
     r.add_argument("--quiet", action="store_true")

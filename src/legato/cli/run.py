@@ -88,7 +88,12 @@ def run_command(args) -> int:
                   "run headless without --viewer", file=sys.stderr)
             return 2
     controller = make_locomotion(args.robot, stack=args.stack, backend=args.backend)
-    sim = Simulation(args.robot, controller, seed=args.seed, noise=noise_model(args.noise), start=args.start)
+    from legato.sim.plant import PlantOptions
+
+    plant = PlantOptions(friction=getattr(args, "friction", None), actuation_delay=getattr(args, "delay", 0.0),
+                         payload_kg=getattr(args, "payload", 0.0))
+    sim = Simulation(args.robot, controller, seed=args.seed, noise=noise_model(args.noise), start=args.start,
+                     plant=plant)
     quiet = args.quiet
 
     def progress(t, total):
@@ -100,8 +105,11 @@ def run_command(args) -> int:
     if args.viewer:
         return _run_viewer(sim, schedule, args)
     if not quiet:
+        conditions = "".join([f", friction {plant.friction:g}" if plant.friction else "",
+                              f", actuation delay {1000 * plant.actuation_delay:g} ms" if plant.actuation_delay else "",
+                              f", payload {plant.payload_kg:g} kg" if plant.payload_kg else ""])
         print(f"legato run: {sim.robot}, stack {sim.stack}, {args.duration:.1f} s walking after a "
-              f"{args.walk_start:.1f} s stand-up, seed {args.seed}", flush=True)
+              f"{args.walk_start:.1f} s stand-up, seed {args.seed}{conditions}", flush=True)
     log = sim.run(args.duration, schedule, walk_start=args.walk_start, progress=progress)
     print_summary(log)
     path = log.save(out)

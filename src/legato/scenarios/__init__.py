@@ -29,7 +29,7 @@ __all__ = ["Scenario", "available_scenarios", "load_scenario", "matrix_scenarios
 
 _HERE = Path(__file__).parent
 _KEYS = {"name", "description", "robot", "stack", "duration", "walk_start", "seed", "terrain", "controller",
-         "command", "disturbance", "table3", "noise"}
+         "command", "disturbance", "table3", "noise", "plant"}
 
 
 @dataclasses.dataclass
@@ -42,6 +42,8 @@ class Scenario:
     seed: int = 0
     terrain: dict = dataclasses.field(default_factory=lambda: {"kind": "flat"})
     controller: dict = dataclasses.field(default_factory=dict)
+    #: the plant's conditions the controller is not told: friction, actuation_delay, payload_kg
+    plant: dict = dataclasses.field(default_factory=dict)
     command: list = dataclasses.field(default_factory=list)
     disturbance: list = dataclasses.field(default_factory=list)
     table3: bool = False
@@ -64,7 +66,7 @@ class Scenario:
         numbers finite and in range, the stack's and the noise's names, the commands and the
         disturbances as command files and Disturbance check them, the terrain as Terrain does."""
         from legato.sim.commands import CommandPoint
-        from legato.sim.plant import Disturbance
+        from legato.sim.plant import Disturbance, PlantOptions
         from legato.sim.terrain import Terrain
 
         check_number(self.duration, f"{source}: duration", 0.0, strict=True, unit="s")
@@ -82,7 +84,8 @@ class Scenario:
             self.stack = parse_stack_kind(str(self.stack)).name
         except UnknownNameError as exc:
             raise UnknownNameError(f"{source}: {exc}") from None
-        for name, kind in (("terrain", dict), ("controller", dict), ("command", list), ("disturbance", list)):
+        for name, kind in (("terrain", dict), ("controller", dict), ("plant", dict), ("command", list),
+                           ("disturbance", list)):
             if not isinstance(getattr(self, name), kind):
                 raise InvalidParameterError(f"{source}: {name} must be a {'table' if kind is dict else 'list of tables'}, "
                                             f"got {getattr(self, name)!r}")
@@ -90,6 +93,7 @@ class Scenario:
             CommandPoint.from_dict(c, f"{source}: command {i}")
         for i, d in enumerate(self.disturbance):
             Disturbance.from_dict(d, f"{source}: disturbance {i}")
+        PlantOptions.from_dict(self.plant, f"{source}: [plant]")
         Terrain.from_dict(self.terrain)
 
     def to_toml(self) -> str:
@@ -103,9 +107,10 @@ class Scenario:
             if isinstance(v, dict):
                 lines.append(f"\n[terrain.{k}]")
                 lines += [f"{kk} = {_toml_value(vv)}" for kk, vv in v.items()]
-        if self.controller:
-            lines.append("\n[controller]")
-            lines += [f"{k} = {_toml_value(v)}" for k, v in self.controller.items()]
+        for table in ("controller", "plant"):
+            if getattr(self, table):
+                lines.append(f"\n[{table}]")
+                lines += [f"{k} = {_toml_value(v)}" for k, v in getattr(self, table).items()]
         for table, rows in (("command", self.command), ("disturbance", self.disturbance)):
             for row in rows:
                 lines.append(f"\n[[{table}]]")
@@ -206,7 +211,7 @@ def run_scenario(scenario: Scenario | str, out_dir: str | Path | None = "runs/sc
     terrain = Terrain.from_dict(sc.terrain)
     noise = SensorNoise.realistic() if sc.noise == "realistic" else SensorNoise()
     controller = make_locomotion(sc.robot, stack=sc.stack, **sc.controller)
-    sim = Simulation(sc.robot, controller, seed=sc.seed, noise=noise, terrain=terrain)
+    sim = Simulation(sc.robot, controller, seed=sc.seed, noise=noise, terrain=terrain, plant=sc.plant)
     points = [CommandPoint.from_dict(c, f"{sc.name}: command {i}") for i, c in enumerate(sc.command)]
     pushes = [Disturbance.from_dict(d, f"{sc.name}: disturbance {i}") for i, d in enumerate(sc.disturbance)]
     run_dir = None

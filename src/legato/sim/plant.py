@@ -20,32 +20,55 @@ from legato.sim.sensors import SensorNoise, Sensors
 from legato.sim.terrain import Terrain
 from legato.sim.urdf_to_mjspec import RobotSimModel, SimModelOptions, build_model
 
-__all__ = ["Disturbance", "Plant", "START_POSES"]
+__all__ = ["Disturbance", "Plant", "PlantOptions", "START_POSES"]
 
 #: How a run starts: lying on the ground (legs folded, the profile's rest posture) or dropped
 #: from 15 cm in the nominal posture.
 START_POSES = ("lying", "drop")
 
 
-#: Largest disturbance accepted [N], [N m]: a hundred times a quadruped's weight, far beyond a push.
-MAX_FORCE, MAX_TORQUE = 1e5, 1e4
+#: Largest disturbance accepted [N], [N m], [m/s]: far beyond any push a robot could take.
+MAX_FORCE, MAX_TORQUE, MAX_KICK = 1e5, 1e4, 20.0
+
+
+@dataclasses.dataclass
+class PlantOptions:
+    """What the plant does that the controller is never told (scenario files' [plant] table)."""
+
+    friction: float | None = None  #: ground (and feet) friction coefficient; None: the model's (0.8)
+    actuation_delay: float = 0.0   #: [s] from the controller's output to the actuators (whole ticks)
+    payload_kg: float = 0.0        #: mass added to the trunk at its origin, unknown to the controller
+
+    def __post_init__(self):
+        if self.friction is not None:
+            check_number(self.friction, "plant friction", 0.0, strict=True)
+        check_number(self.actuation_delay, "plant actuation_delay", 0.0, unit="s")
+        if self.actuation_delay > 0.1:
+            raise InvalidParameterError(f"plant actuation_delay must be at most 0.1 s, got {self.actuation_delay!r}")
+        check_number(self.payload_kg, "plant payload_kg", 0.0, unit="kg")
+
+    @classmethod
+    def from_dict(cls, entry, where: str = "[plant]") -> PlantOptions:
+        return from_dict(cls, entry or {}, where)
 
 
 @dataclasses.dataclass
 class Disturbance:
-    """An external wrench on the trunk (at its centre of mass, in W) from `t` [s after the walk
-    start] for `duration` seconds. Checked when made."""
+    """At `t` [s after the walk start]: an external wrench on the trunk (at its centre of mass,
+    in W) for `duration` seconds, and/or an instantaneous change `velocity` of the trunk's linear
+    velocity (W) [m/s], a kick. Checked when made."""
 
     t: float
-    duration: float
-    force: tuple = (0.0, 0.0, 0.0)   #: [N]
-    torque: tuple = (0.0, 0.0, 0.0)  #: [N m]
+    duration: float = 0.0
+    force: tuple = (0.0, 0.0, 0.0)     #: [N]
+    torque: tuple = (0.0, 0.0, 0.0)    #: [N m]
+    velocity: tuple = (0.0, 0.0, 0.0)  #: [m/s], added to the trunk's velocity at t
 
     def __post_init__(self):
         where = f"disturbance at t = {self.t!r}"
         check_number(self.t, f"{where}: t")
-        check_number(self.duration, f"{where}: duration", 0.0, strict=True, unit="s")
-        for name, bound in (("force", MAX_FORCE), ("torque", MAX_TORQUE)):
+        check_number(self.duration, f"{where}: duration", 0.0, unit="s")
+        for name, bound in (("force", MAX_FORCE), ("torque", MAX_TORQUE), ("velocity", MAX_KICK)):
             v = getattr(self, name)
             try:
                 arr = np.asarray(v, dtype=float)
@@ -56,10 +79,15 @@ class Disturbance:
             if not np.all(np.isfinite(arr)) or np.abs(arr).max() > bound:
                 raise InvalidParameterError(f"{where}: {name} must be finite and within +-{bound:g}, got {v!r}")
             setattr(self, name, tuple(float(x) for x in arr))
+        wrench = any(self.force) or any(self.torque)
+        if wrench and not self.duration > 0:
+            raise InvalidParameterError(f"{where}: duration must be > 0 s for a force or a torque, got {self.duration!r}")
+        if not wrench and not any(self.velocity):
+            raise InvalidParameterError(f"{where}: a disturbance needs a force, a torque or a velocity")
 
     @classmethod
     def from_dict(cls, entry, where: str = "disturbance") -> Disturbance:
-        return from_dict(cls, entry, where, required=("t", "duration"))
+        return from_dict(cls, entry, where, required=("t",))
 
 
 class Plant:
@@ -67,7 +95,7 @@ class Plant:
 
     def __init__(self, profile: RobotProfile, joint_names: list[str], terrain: Terrain | dict | None = None,
                  start: str = "lying", seed: int = 0, noise: SensorNoise | None = None,
-                 options: SimModelOptions | None = None, spec_hook=None):
+                 options: SimModelOptions | None = None, spec_hook=None, plant: PlantOptions | None = None):
         if start not in START_POSES:
             raise InvalidParameterError(f"start must be one of {list(START_POSES)}, got {start!r}")
         self.profile = profile
@@ -76,6 +104,7 @@ class Plant:
         self.start = start
         self.seed = int(seed)
         self.rng = np.random.default_rng(self.seed)
+        self.options = plant or PlantOptions()
         opts = options or SimModelOptions(armature=float(profile.locomotion.get("armature", 0.0)))
         self.sim: RobotSimModel = build_model(profile.urdf, self.joint_names, profile.feet, opts,
                                               spec_hook=self._hook(spec_hook))
@@ -99,6 +128,12 @@ class Plant:
         #: `joint_names` order (MuJoCo's own joint order may differ, e.g. HyQ's LH and RF).
         self.qpos_order = np.r_[np.arange(7), self.sim.qpos_joints]
         self.qvel_order = np.r_[np.arange(6), self.sim.qvel_joints]
+        if self.options.friction is not None:
+            m.geom_friction[:, 0] = self.options.friction  # every geom: a contact takes the larger of two
+        # Actuation delay: the command of `delay` ticks ago reaches the motors (a ring of commands).
+        self.delay_ticks = int(round(self.options.actuation_delay / self.dt))
+        self._commands = np.zeros((self.delay_ticks + 1, self.n))
+        self._command_i = 0
         self.place()
 
     # ------------------------------------------------------------------ set-up
@@ -109,9 +144,21 @@ class Plant:
                                     objtype=mujoco.mjtObj.mjOBJ_GEOM, objname=f"{f}_geom")
                 s.intprm = [2, 3, 1]  # data = force, reduce = netforce (global frame), one result
             self.terrain.add_to(spec)
+            if self.options.payload_kg > 0:
+                self._add_payload(spec)
             if user_hook is not None:
                 user_hook(spec)
         return hook
+
+    def _add_payload(self, spec) -> None:
+        """A box of payload_kg on the trunk (0.4 x 0.25 x 0.1 m, uniform), fused into it."""
+        root = spec.worldbody.first_body()  # the robot's root, added before any terrain or hook
+        body = root.add_body(name="payload", pos=[0.0, 0.0, 0.0])
+        m = self.options.payload_kg
+        a, b, c = 0.4, 0.25, 0.1
+        body.explicitinertial = True
+        body.mass = m
+        body.fullinertia = [m * (b * b + c * c) / 12, m * (a * a + c * c) / 12, m * (a * a + b * b) / 12, 0, 0, 0]
 
     def place(self) -> None:
         """Resets the state to the start pose, just touching the ground (lying) or 15 cm above it."""
@@ -142,7 +189,17 @@ class Plant:
         return self.sensors.views
 
     def apply_torques(self, tau) -> None:
-        self.data.ctrl[:] = tau
+        """The controller's torques; with an actuation delay, those of `delay_ticks` ago act now."""
+        if self.delay_ticks == 0:
+            self.data.ctrl[:] = tau
+            return
+        self._commands[self._command_i] = tau
+        self._command_i = (self._command_i + 1) % len(self._commands)
+        self.data.ctrl[:] = self._commands[self._command_i]  # the oldest held
+
+    def kick(self, velocity) -> None:
+        """Adds `velocity` [m/s] to the trunk's linear velocity (W), now."""
+        self.data.qvel[:3] += velocity
 
     def apply_wrench(self, force, torque) -> None:
         """Adds an external wrench on the trunk (W, at its centre of mass) [N], [N m]."""
@@ -232,19 +289,26 @@ class DisturbanceSchedule:
     """Applies and releases disturbances at their ticks (times relative to the walk start)."""
 
     def __init__(self, disturbances, walk_start: float, dt: float):
-        events = []
+        events = []  # (tick, order, force, torque, velocity)
+        zero = np.zeros(3)
         for d in disturbances or []:
             force, torque = np.asarray(d.force, float), np.asarray(d.torque, float)
             start = int(round((walk_start + d.t) / dt))
-            end = int(round((walk_start + d.t + d.duration) / dt))
-            events += [(start, 0, force, torque), (end, 1, -force, -torque)]
+            if any(d.force) or any(d.torque):
+                end = int(round((walk_start + d.t + d.duration) / dt))
+                events += [(start, 0, force, torque, zero), (end, 1, -force, -torque, zero)]
+            if any(d.velocity):
+                events.append((start, 0, zero, zero, np.asarray(d.velocity, float)))
         self._events = sorted(events, key=lambda e: (e[0], e[1]))
         self._i = 0
         self.next_tick = self._events[0][0] if self._events else None  #: the next event's tick
 
     def apply_due(self, plant: Plant, tick: int) -> None:
         while self._i < len(self._events) and self._events[self._i][0] <= tick:
-            _, _, force, torque = self._events[self._i]
-            plant.apply_wrench(force, torque)
+            _, _, force, torque, velocity = self._events[self._i]
+            if any(velocity):
+                plant.kick(velocity)
+            else:
+                plant.apply_wrench(force, torque)
             self._i += 1
         self.next_tick = self._events[self._i][0] if self._i < len(self._events) else None

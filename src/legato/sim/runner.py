@@ -25,7 +25,7 @@ from legato.eval.summary import summarize
 from legato.locomotion import make_locomotion
 from legato.robots import RobotProfile, load_robot
 from legato.sim.commands import COMMAND_KEYS, CommandPoint, CommandSchedule, load_commands
-from legato.sim.plant import Disturbance, DisturbanceSchedule, Plant
+from legato.sim.plant import Disturbance, DisturbanceSchedule, Plant, PlantOptions
 from legato.sim.runlog import RunLog, RunRecorder
 from legato.sim.sensors import SensorNoise
 from legato.sim.terrain import Terrain
@@ -34,7 +34,7 @@ from legato.sim.urdf_to_mjspec import SimModelOptions
 #: The longest run [s]: a day of simulated time (its log would not fit in memory long before).
 MAX_DURATION_S = 86400.0
 
-__all__ = ["Simulation", "SensorNoise", "CommandPoint", "CommandSchedule", "Disturbance", "RunLog",
+__all__ = ["Simulation", "SensorNoise", "CommandPoint", "CommandSchedule", "Disturbance", "PlantOptions", "RunLog",
            "load_commands", "base_velocity_horizontal", "quat_wxyz_to_rpy", "support_height"]
 
 
@@ -48,7 +48,8 @@ class Simulation:
     def __init__(self, robot: str | RobotProfile = "hyq", controller=None, *, stack: str | None = None,
                  backend: str | None = None, seed: int = 0, noise: SensorNoise | None = None,
                  start: str = "lying", terrain: Terrain | dict | None = None,
-                 model_options: SimModelOptions | None = None, spec_hook=None):
+                 model_options: SimModelOptions | None = None, spec_hook=None,
+                 plant: PlantOptions | dict | None = None):
         self.robot_model, self.profile = load_robot(robot)
         self.robot = self.profile.name
         if controller is None:
@@ -63,8 +64,9 @@ class Simulation:
                                             f"{list(controller.model.joint_names)}")
         self.ctrl = controller
         self.stack = controller.stack
+        plant = plant if isinstance(plant, PlantOptions) or plant is None else PlantOptions.from_dict(plant)
         self.plant = Plant(self.profile, list(self.robot_model.joint_names), terrain=terrain, start=start,
-                           seed=seed, noise=noise, options=model_options, spec_hook=spec_hook)
+                           seed=seed, noise=noise, options=model_options, spec_hook=spec_hook, plant=plant)
         if abs(self.plant.dt - controller.parameters.dt) > 1e-12:
             raise InvalidParameterError(f"simulation timestep {self.plant.dt} differs from the controller's "
                                         f"{controller.parameters.dt}")
@@ -170,6 +172,7 @@ class Simulation:
             "repaired_inertials": plant.sim.repaired_inertials,
             "terrain": self.terrain.to_dict(),
             "mujoco_warnings": plant.warnings(),
+            "plant": dataclasses.asdict(plant.options),
         }
         stats = {"late_touchdowns": ctrl.late_touchdowns, "touchdowns": ctrl.touchdowns,
                  "saturated_ticks": ctrl.saturated_ticks}
