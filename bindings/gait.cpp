@@ -15,16 +15,19 @@ void bind_gait(nb::module_& m) {
       .def_rw("cycle_time", &Gait::cycle_time)
       .def_rw("duty_factor", &Gait::duty_factor)
       .def_rw("liftoff_phase", &Gait::liftoff_phase)
+      .def_rw("max_speed", &Gait::max_speed)
       .def_prop_ro("swing_time", &Gait::swing_time)
       .def_prop_ro("stance_time", &Gait::stance_time)
       .def_prop_ro("swing_frequency", &Gait::swing_frequency)
+      .def_prop_ro("max_concurrent_swings", &Gait::max_concurrent_swings)
       .def("validate", &Gait::validate, "n_legs"_a)
       .def_static("trot", &Gait::trot, "cycle_time"_a = 0.9, "duty_factor"_a = 0.55)
       .def_static("crawl", &Gait::crawl, "cycle_time"_a = 2.4, "duty_factor"_a = 0.8)
       .def("__repr__", [](const Gait& g) {
         return "Gait(name='" + g.name + "', cycle_time=" + std::to_string(g.cycle_time) +
                ", duty_factor=" + std::to_string(g.duty_factor) + ", liftoff_phase=" +
-               format_vector(Eigen::Map<const Vector>(g.liftoff_phase.data(), g.liftoff_phase.size())) + ")";
+               format_vector(Eigen::Map<const Vector>(g.liftoff_phase.data(), g.liftoff_phase.size())) +
+               (g.max_speed > 0.0 ? ", max_speed=" + std::to_string(g.max_speed) : std::string()) + ")";
       });
   nb::class_<GaitScheduler>(m, "GaitScheduler")
       .def(nb::init<int, const Gait&>(), "n_legs"_a, "gait"_a)
@@ -47,6 +50,7 @@ void bind_gait(nb::module_& m) {
       .def_ro("linear", &FootholdPlan::linear)
       .def_ro("angular", &FootholdPlan::angular)
       .def_ro("offset", &FootholdPlan::offset)
+      .def_ro("feedback", &FootholdPlan::feedback)
       .def_ro("delta", &FootholdPlan::delta)
       .def_ro("length", &FootholdPlan::length)
       .def_ro("heading", &FootholdPlan::heading)
@@ -55,7 +59,8 @@ void bind_gait(nb::module_& m) {
                     ", heading=" + std::to_string(p.heading) + ")";
            });
   m.def("plan_foothold", &plan_foothold, "velocity"_a, "yaw_rate"_a, "swing_frequency"_a, "hip"_a,
-        "virtual_foothold"_a, "foot"_a, "Eq. 19 to 25, in the horizontal frame H.");
+        "virtual_foothold"_a, "foot"_a, "feedback"_a = Eigen::Vector2d::Zero(),
+        "Eq. 19 to 25, in the horizontal frame H; `feedback` [m] is added to Delta L_xy (not in the paper).");
   m.def("swing_trajectory", [](double s, double L, double H, double f, double depth) {
           Eigen::Vector3d x, v;
           swing_trajectory(s, L, H, f, depth, x, v);

@@ -1,17 +1,19 @@
 #include "legato/controller/command_shaping.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "legato/estimation/filters.hpp"
 
 namespace legato {
 
-void CommandShaper::shape_twist(const Eigen::Vector3d& command, double stance_time,
+void CommandShaper::shape_twist(const Eigen::Vector3d& command, double stance_time, double max_speed,
                                 double hip_radius, const LocomotionParameters& p) {
   Eigen::Vector3d target = command;
-  // The legs' reach: a stance foot travels |v| T_stance relative to the base.
+  // The legs' reach: a stance foot travels |v| T_stance relative to the base; and the gait's cap.
   const double v = target.head<2>().norm() + std::abs(target.z()) * hip_radius;
-  const double v_max = p.max_stride / stance_time;
+  double v_max = p.max_stride / stance_time;
+  if (max_speed > 0.0) v_max = std::min(v_max, max_speed);
   if (v > v_max) target *= v_max / v;
   const double a_lin = p.linear_acceleration_limit * p.dt;
   const double a_yaw = p.yaw_acceleration_limit * p.dt;

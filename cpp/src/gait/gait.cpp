@@ -1,5 +1,6 @@
 #include "legato/gait/gait.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "legato/core/errors.hpp"
@@ -15,6 +16,10 @@ void Gait::validate(int n_legs) const {
     throw InvalidParameterError("gait '" + name + "': duty_factor must be in (0, 1), got " +
                                 std::to_string(duty_factor));
   }
+  if (!(max_speed >= 0.0) || !std::isfinite(max_speed)) {
+    throw InvalidParameterError("gait '" + name + "': max_speed must be a finite number >= 0 m/s (0: no cap), got " +
+                                std::to_string(max_speed));
+  }
   if (static_cast<int>(liftoff_phase.size()) != n_legs) {
     throw DimensionError("gait '" + name + "': liftoff_phase must have one entry per leg (" +
                          std::to_string(n_legs) + "), got " + std::to_string(liftoff_phase.size()));
@@ -26,6 +31,20 @@ void Gait::validate(int n_legs) const {
                                   "] must be in [0, 1), got " + std::to_string(p));
     }
   }
+}
+
+int Gait::max_concurrent_swings() const {
+  const double swing = 1.0 - duty_factor;  // of the cycle
+  int most = 0;
+  for (const double start : liftoff_phase) {  // the overlap is largest at some swing's start
+    int n = 0;
+    for (const double other : liftoff_phase) {
+      const double since = std::fmod(start - other + 1.0, 1.0);  // how long `other` has been up
+      n += since < swing ? 1 : 0;
+    }
+    most = std::max(most, n);
+  }
+  return most;
 }
 
 const std::vector<Gait>& validated(const std::vector<Gait>& gaits, int n_legs) {

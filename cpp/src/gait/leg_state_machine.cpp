@@ -25,6 +25,7 @@ void LegStateMachines::hold_stance() {
   for (auto& l : legs_) {
     l.phase = LegPhase::Stance;
     l.pending = false;
+    l.waited = 0.0;
     l.since_touchdown = kLoaded;
   }
   update_flags();
@@ -44,15 +45,17 @@ void LegStateMachines::update_flags() {
 void LegStateMachines::step(double dt, double swing_frequency, double stance_time,
                             const Eigen::Ref<const Eigen::VectorXi>& triggers,
                             bool scheduler_running, const LegTransitionRules& rules,
-                            LegTransitionHandler& handler) {
+                            LegTransitionHandler& handler, bool queue_unready) {
   const int n = size();
+  const double min_stance = rules.min_stance_fraction * stance_time;
   for (int i = 0; i < n; ++i) {
     LegState& l = legs_[i];
     if (l.phase == LegPhase::Swing) {
       l.s += dt * swing_frequency;
       // Fig. 5: Swing -> Stance on a detected contact, once the swing is past its first half;
       // past the planned swing, by the time-out (a missed touch-down delays, never stalls).
-      const bool touched = l.s >= rules.haptic_enable_phase && l.contact;
+      const bool touched = l.s >= rules.haptic_enable_phase && l.contact &&
+                           l.contact_time >= rules.contact_confirm_time - 1e-9;
       const bool timed_out = !touched && l.s >= 1.0 + rules.touchdown_timeout_phase;
       if (touched || timed_out) {
         l.phase = LegPhase::Stance;
@@ -62,35 +65,49 @@ void LegStateMachines::step(double dt, double swing_frequency, double stance_tim
         if (timed_out) ++late_touchdowns_;
         handler.on_touchdown(i, timed_out);
       }
-    } else if (triggers(i)) {
+    } else if (triggers(i) && (queue_unready || l.time_in_phase >= min_stance)) {
       l.pending = true;
     }
   }
   // Fig. 5: Stance -> Swing on the scheduler's trigger, once the leg has stood for (at least a
   // fraction of) its stance time: a late touch-down delays the lift-off instead of skipping it.
   // Legs triggered together lift together, and only if enough legs stay on the ground.
-  const double min_stance = rules.min_stance_fraction * stance_time;
   auto ready = [&](const LegState& l) {
     return l.phase == LegPhase::Stance && l.pending && scheduler_running && l.time_in_phase >= min_stance;
   };
-  int stance = 0, n_ready = 0;
+  int stance = 0, n_ready = 0, supporting = 0;
+  bool waited_enough = false;
   for (const auto& l : legs_) {
+    const bool r = ready(l);
     stance += l.phase == LegPhase::Stance ? 1 : 0;
-    n_ready += ready(l) ? 1 : 0;
+    n_ready += r ? 1 : 0;
+    supporting += l.phase == LegPhase::Stance && !r && l.contact ? 1 : 0;
+    waited_enough = waited_enough || (r && l.waited >= rules.support_wait_max);
   }
+  // The legs that stay must stand on the ground, not only be scheduled to: a leg that touched
+  // down by the time-out, or bounced off its touch-down, holds no weight yet.
+  const bool supported = supporting >= rules.min_stance_legs || waited_enough;
   if (n_ready > 0 && stance - n_ready >= rules.min_stance_legs) {
     for (int i = 0; i < n; ++i) {
       LegState& l = legs_[i];
       if (!ready(l)) continue;
+      if (!supported) {
+        l.waited += dt;
+        continue;
+      }
       l.phase = LegPhase::Swing;
       l.s = 0.0;
       l.time_in_phase = 0.0;
       l.pending = false;
+      l.waited = 0.0;
       handler.on_liftoff(i);
     }
   }
   if (!scheduler_running) {
-    for (auto& l : legs_) l.pending = false;
+    for (auto& l : legs_) {
+      l.pending = false;
+      l.waited = 0.0;
+    }
   }
   update_flags();
 }

@@ -34,7 +34,7 @@ void GaitScheduler::set_gait(const Gait& gait) {
 }
 
 void GaitScheduler::set_timing(double cycle_time, double duty_factor) {
-  Gait g = gait_;
+  Gait g = gait_;  // (max_speed stays the gait's)
   g.cycle_time = cycle_time;
   g.duty_factor = duty_factor;
   g.validate(n_);
@@ -55,6 +55,7 @@ void GaitScheduler::step(double dt, Eigen::Ref<Eigen::VectorXi> triggers) {
     // Cycle boundary: a pending gait starts here; its legs with phase in [0, p1 - 1] fire.
     p1 -= 1.0;
     ++cycles_;
+    if (since_change_ < (1 << 20)) ++since_change_;
     for (int i = 0; i < n_; ++i) {
       const double p = gait_.liftoff_phase[i];
       if (p > p0) triggers(i) = 1;
@@ -62,6 +63,7 @@ void GaitScheduler::step(double dt, Eigen::Ref<Eigen::VectorXi> triggers) {
     if (pending_) {
       gait_ = next_;
       pending_ = false;
+      since_change_ = 0;
     }
     for (int i = 0; i < n_; ++i) {
       if (gait_.liftoff_phase[i] <= p1) triggers(i) = 1;

@@ -52,7 +52,7 @@ void SwingPlanner::plan(const RobotModel& model, const LegStateMachines& legs,
     // Eq. 19 to 25, re-planned every tick from the current command and base yaw.
     FootholdPlan& fp = plans_[i];
     fp = plan_foothold(v, twist.z(), f_sw, hips_.col(i).head<2>(), virtual_footholds_.col(i).head<2>(),
-                       origin_h.head<2>());
+                       origin_h.head<2>(), p.foothold_feedback);
     if (fp.length < 1e-6 && std::isfinite(w.heading)) fp.heading = wrap_angle(w.heading - yaw);
     const double heading_w = wrap_angle(fp.heading + yaw);
     if (std::isfinite(w.heading)) {

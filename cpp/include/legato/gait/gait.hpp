@@ -14,12 +14,19 @@ struct Gait {
   double cycle_time = 1.0;    ///< T [s], > 0
   double duty_factor = 0.55;  ///< df in (0, 1)
   std::vector<double> liftoff_phase;  ///< one per leg, in [0, 1)
+  /// The fastest this gait walks [m/s], |v_xy| + |yaw rate| x hip radius (the command is scaled
+  /// down to it, as to the legs' reach); 0: the reach alone limits it.
+  double max_speed = 0.0;
 
   double swing_time() const { return cycle_time * (1.0 - duty_factor); }
   double stance_time() const { return cycle_time * duty_factor; }
   double swing_frequency() const { return 1.0 / swing_time(); }
   /// Throws InvalidParameterError (naming the field, what is expected and what came).
   void validate(int n_legs) const;
+  /// The most legs the schedule has in swing at once (trot 2, crawl 1): a leg lifts off only if
+  /// the others left in stance are at least as many as the schedule keeps, so that a late
+  /// touch-down, or a gait switch, never puts two legs of a crawl in the air.
+  int max_concurrent_swings() const;
 
   /// Diagonal pairs (LF+RH, then RF+LH), feet in the order LF, RF, LH, RH.
   static Gait trot(double cycle_time = 0.9, double duty_factor = 0.55);

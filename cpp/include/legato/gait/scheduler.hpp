@@ -31,6 +31,9 @@ class GaitScheduler {
   bool gait_change_pending() const { return pending_; }
   double phase() const { return phase_; }  ///< in [0, 1)
   int cycles() const { return cycles_; }
+  /// Cycle boundaries crossed since the gait last changed while running (0 during the new gait's
+  /// first cycle; large when it never changed).
+  int cycles_since_change() const { return since_change_; }
 
  private:
   int n_;
@@ -38,6 +41,7 @@ class GaitScheduler {
   bool pending_ = false, running_ = false;
   double phase_ = 0.0;
   int cycles_ = 0;
+  int since_change_ = 1 << 20;
 };
 
 }  // namespace legato

@@ -17,6 +17,7 @@ class SwingPlanner {
     double reach_depth = 0.1;  ///< reaching below the lift-off height [m] (Sec. 3.3)
     double heading_rate_filter_time = 0.02;  ///< low-pass of W_R_S's rate for Eq. 28 [s]
     Eigen::Vector2d terrain_roll_pitch = Eigen::Vector2d::Zero();  ///< in H [rad]
+    Eigen::Vector2d foothold_feedback = Eigen::Vector2d::Zero();   ///< added to every foothold, H [m]
   };
 
   /// Hips (the legs' first joints) and virtual footholds (Fig. 6) in the base frame, 3 x n_feet.
