@@ -81,6 +81,7 @@ set(LEGATO_SOURCES
   cpp/src/gait/swing_planner.cpp
   cpp/src/estimation/contact_force.cpp
   cpp/src/estimation/base_height.cpp
+  cpp/src/estimation/base_velocity.cpp
   cpp/src/estimation/terrain_plane.cpp
   cpp/src/controller/parameters.cpp
   cpp/src/controller/command_shaping.cpp
@@ -168,6 +169,9 @@ if(LEGATO_BUILD_TESTS)
   add_executable(test_fuzz_tick cpp/tests/test_fuzz_tick.cpp)
   target_link_libraries(test_fuzz_tick PRIVATE legato_core)
   add_test(NAME fuzz_tick COMMAND test_fuzz_tick ${LEGATO_HYQ_URDF} 20000)
+  add_executable(test_leg_state_machine cpp/tests/test_leg_state_machine.cpp)
+  target_link_libraries(test_leg_state_machine PRIVATE legato_core)
+  add_test(NAME leg_state_machine COMMAND test_leg_state_machine)
   add_test(NAME cpp_example_stand COMMAND legato_stand ${LEGATO_HYQ_URDF})
   add_test(NAME cpp_example_walk COMMAND legato_walk ${LEGATO_HYQ_URDF})
 endif()

@@ -823,6 +823,12 @@ class Gait:
     def liftoff_phase(self, arg: Sequence[float], /) -> None: ...
 
     @property
+    def max_speed(self) -> float: ...
+
+    @max_speed.setter
+    def max_speed(self, arg: float, /) -> None: ...
+
+    @property
     def swing_time(self) -> float: ...
 
     @property
@@ -830,6 +836,9 @@ class Gait:
 
     @property
     def swing_frequency(self) -> float: ...
+
+    @property
+    def max_concurrent_swings(self) -> int: ...
 
     def validate(self, n_legs: int) -> None: ...
 
@@ -888,6 +897,9 @@ class FootholdPlan:
     def offset(self) -> Annotated[NDArray[numpy.float64], dict(shape=(2), order='C', writable=False)]: ...
 
     @property
+    def feedback(self) -> Annotated[NDArray[numpy.float64], dict(shape=(2), order='C', writable=False)]: ...
+
+    @property
     def delta(self) -> Annotated[NDArray[numpy.float64], dict(shape=(2), order='C', writable=False)]: ...
 
     @property
@@ -898,8 +910,10 @@ class FootholdPlan:
 
     def __repr__(self) -> str: ...
 
-def plan_foothold(velocity: numpy.typing.ArrayLike, yaw_rate: float, swing_frequency: float, hip: numpy.typing.ArrayLike, virtual_foothold: numpy.typing.ArrayLike, foot: numpy.typing.ArrayLike) -> FootholdPlan:
-    """Eq. 19 to 25, in the horizontal frame H."""
+def plan_foothold(velocity: numpy.typing.ArrayLike, yaw_rate: float, swing_frequency: float, hip: numpy.typing.ArrayLike, virtual_foothold: numpy.typing.ArrayLike, foot: numpy.typing.ArrayLike, feedback: numpy.typing.ArrayLike = ...) -> FootholdPlan:
+    """
+    Eq. 19 to 25, in the horizontal frame H; `feedback` [m] is added to Delta L_xy (not in the paper).
+    """
 
 def swing_trajectory(s: float, step_length: float, step_height: float, swing_frequency: float, reach_depth: float = 0.0) -> tuple[Annotated[NDArray[numpy.float64], dict(shape=(3), order='C', writable=False)], Annotated[NDArray[numpy.float64], dict(shape=(3), order='C', writable=False)]]:
     """
@@ -981,6 +995,12 @@ class LocomotionParameters:
 
     @haptic_enable_phase.setter
     def haptic_enable_phase(self, arg: float, /) -> None: ...
+
+    @property
+    def contact_confirm_time(self) -> float: ...
+
+    @contact_confirm_time.setter
+    def contact_confirm_time(self, arg: float, /) -> None: ...
 
     @property
     def step_height(self) -> float: ...
@@ -1125,6 +1145,42 @@ class LocomotionParameters:
 
     @liftoff_min_stance_fraction.setter
     def liftoff_min_stance_fraction(self, arg: float, /) -> None: ...
+
+    @property
+    def liftoff_support_wait(self) -> float: ...
+
+    @liftoff_support_wait.setter
+    def liftoff_support_wait(self, arg: float, /) -> None: ...
+
+    @property
+    def foothold_feedback_gain(self) -> float: ...
+
+    @foothold_feedback_gain.setter
+    def foothold_feedback_gain(self, arg: float, /) -> None: ...
+
+    @property
+    def foothold_feedback_max(self) -> float: ...
+
+    @foothold_feedback_max.setter
+    def foothold_feedback_max(self, arg: float, /) -> None: ...
+
+    @property
+    def foothold_feedback_time(self) -> float: ...
+
+    @foothold_feedback_time.setter
+    def foothold_feedback_time(self, arg: float, /) -> None: ...
+
+    @property
+    def velocity_filter_time(self) -> float: ...
+
+    @velocity_filter_time.setter
+    def velocity_filter_time(self, arg: float, /) -> None: ...
+
+    @property
+    def velocity_consensus_gate(self) -> float: ...
+
+    @velocity_consensus_gate.setter
+    def velocity_consensus_gate(self, arg: float, /) -> None: ...
 
     @property
     def contact_estimator_acceleration(self) -> bool: ...
@@ -1500,6 +1556,8 @@ class LocomotionController:
 
     def contact_detected(self, leg: int) -> bool: ...
 
+    def slip_detected(self, leg: int) -> bool: ...
+
     def foothold(self, leg: int) -> FootholdPlan: ...
 
     @property
@@ -1528,6 +1586,9 @@ class LocomotionController:
 
     @property
     def terrain_inclination(self) -> Annotated[NDArray[numpy.float64], dict(shape=(2), order='C', writable=False)]: ...
+
+    @property
+    def estimated_velocity(self) -> Annotated[NDArray[numpy.float64], dict(shape=(3), order='C', writable=False)]: ...
 
     @property
     def torques(self) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]: ...

@@ -9,8 +9,11 @@ generator and whole-body controller, one C++ call per tick.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
+from legato._checks import check_number
 from legato._core import (
     Gait,
     HqpSettings,
@@ -29,6 +32,8 @@ __all__ = ["make_locomotion", "profile_gaits", "locomotion_parameters", "command
 _GAIT_FACTORIES = {"trot": Gait.trot, "crawl": Gait.crawl}
 #: [locomotion] keys of a profile that are the simulation's, not the controller's.
 SIMULATION_KEYS = ("armature",)
+#: [gaits.NAME] keys of a profile.
+GAIT_KEYS = ("cycle_time", "duty_factor", "liftoff_phase", "max_speed")
 #: [gains] keys of a profile (Sec. 5): LocomotionParameters fields.
 GAIN_KEYS = ("stance_kp", "stance_kd", "swing_kp", "swing_kd", "orientation_kp", "orientation_kd")
 
@@ -38,6 +43,10 @@ def profile_gaits(profile: RobotProfile) -> list[Gait]:
     specs = dict(profile.gaits) or {"trot": {}, "crawl": {}}
     gaits = []
     for name, spec in specs.items():
+        unknown = [k for k in spec if k not in GAIT_KEYS]
+        if unknown:
+            raise UnknownNameError(f"profile {profile.name}, [gaits.{name}]: unknown keys {unknown}; "
+                                   f"known keys are {list(GAIT_KEYS)}")
         if "liftoff_phase" in spec:
             g = Gait(name, float(spec.get("cycle_time", 1.0)), float(spec.get("duty_factor", 0.6)),
                      [float(p) for p in spec["liftoff_phase"]])
@@ -52,6 +61,8 @@ def profile_gaits(profile: RobotProfile) -> list[Gait]:
                 f"profile {profile.name}: gait {name!r} needs a liftoff_phase list (one phase in "
                 f"[0, 1) per foot, in the order {profile.feet})"
             )
+        if "max_speed" in spec:
+            g.max_speed = float(spec["max_speed"])
         g.validate(len(profile.feet))
         gaits.append(g)
     gaits.sort(key=lambda g: g.name != "trot")
@@ -80,10 +91,15 @@ def locomotion_parameters(profile: RobotProfile, **overrides) -> LocomotionParam
 
 
 def make_locomotion(robot: str | RobotProfile = "hyq", stack: str = "S1", backend: str = "activeset",
-                    s1_weights=(1e6, 1e3), **overrides) -> LocomotionController:
-    """A LocomotionController for a robot profile ("hyq", "anymal_c" or a profile path)."""
+                    s1_weights=(1e6, 1e3), friction: float | None = None, **overrides) -> LocomotionController:
+    """A LocomotionController for a robot profile ("hyq", "anymal_c" or a profile path).
+    `friction`: the friction coefficient of the cones (Eq. 10; default the profile's, 0.8): set
+    it to the floor's, or lower, on a slippery floor."""
     kind = parse_stack_kind(str(stack))
     model, profile = load_robot(robot)
+    if friction is not None:
+        check_number(friction, "friction", 0.0, strict=True)
+        profile = dataclasses.replace(profile, friction=float(friction))
     settings = HqpSettings()
     settings.backend = backend
     weights = s1_weights if isinstance(s1_weights, S1Weights) else S1Weights(*[float(w) for w in s1_weights])

@@ -42,21 +42,39 @@ void Clik::hold_leg(const RobotModel& model, int leg, const Eigen::Ref<const Vec
 
 void Clik::touchdown(const RobotModel& model, int leg, const LegStateMachines& legs,
                      const Eigen::Ref<const Vector>& q, bool carry_lag, double max_lag) {
-  Eigen::Vector3d lag = Eigen::Vector3d::Zero();
+  // The stance feet's references lag their feet by a planar rigid motion (the base lags the
+  // commanded twist, turning included): fit it, a translation and a small yaw, to the stance
+  // feet's errors (least squares) and give the landing foot the same motion, so that the
+  // references stay one rigid pattern. A translation alone (the mean error) carries a turn's
+  // rotation error into the landing leg as a sideways lag, and ANYmal's turning trot fell.
+  Eigen::Vector2d mean_p = Eigen::Vector2d::Zero(), mean_e = Eigen::Vector2d::Zero();
   int n_stance = 0;
   if (carry_lag) {
     model.reference_kinematics(q_ref_, ref_feet_base_, ref_leg_jac_);
     const Eigen::Matrix3d& R = model.rotation_base_to_world();
     for (int i = 0; i < legs.size(); ++i) {
       if (i == leg || legs[i].phase != LegPhase::Stance) continue;
-      lag += R * ref_feet_base_.col(i) - model.foot_position_world(i);
+      mean_p += model.foot_position_world(i).head<2>();
+      mean_e += (R * ref_feet_base_.col(i) - model.foot_position_world(i)).head<2>();
       ++n_stance;
     }
   }
   hold_leg(model, leg, q);
   if (n_stance == 0) return;
-  lag /= n_stance;
-  lag.z() = 0.0;
+  mean_p /= n_stance;
+  mean_e /= n_stance;
+  double cross = 0.0, spread = 0.0;
+  const Eigen::Matrix3d& R = model.rotation_base_to_world();
+  for (int i = 0; i < legs.size(); ++i) {
+    if (i == leg || legs[i].phase != LegPhase::Stance) continue;
+    const Eigen::Vector2d d = model.foot_position_world(i).head<2>() - mean_p;
+    const Eigen::Vector2d e = (R * ref_feet_base_.col(i) - model.foot_position_world(i)).head<2>() - mean_e;
+    cross += d.x() * e.y() - d.y() * e.x();
+    spread += d.squaredNorm();
+  }
+  const double yaw_lag = n_stance >= 2 && spread > 1e-6 ? cross / spread : 0.0;
+  const Eigen::Vector2d r = model.foot_position_world(leg).head<2>() - mean_p;
+  Eigen::Vector3d lag(mean_e.x() - yaw_lag * r.y(), mean_e.y() + yaw_lag * r.x(), 0.0);
   const double norm = lag.norm();
   if (norm > max_lag) lag *= max_lag / norm;
   const Eigen::Vector3d dq = damped_leg_solve(model.leg_jacobian(leg), lag);

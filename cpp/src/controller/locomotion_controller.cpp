@@ -58,6 +58,8 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
       tasks_(*model_),
       contact_estimator_(*model_),
       terrain_estimator_(nf_),
+      velocity_estimator_(nf_),
+      contact_flags_(nf_, false),
       scheduler_(nf_, gaits_.front()),
       triggers_(Eigen::VectorXi::Zero(nf_)),
       legs_(nf_),
@@ -132,6 +134,8 @@ void LocomotionController::enter(LocomotionMode mode) {
   mode_ = mode;
   mode_time_ = 0.0;
   if (mode == LocomotionMode::StandingUp || mode == LocomotionMode::StandingDown) capture_start_ = true;
+  if (mode == LocomotionMode::StandingUp) velocity_estimator_.reset();
+  if (mode == LocomotionMode::Walking) velocity_error_mean_.setZero();
 }
 
 void LocomotionController::stand_up() {
@@ -249,8 +253,11 @@ void LocomotionController::estimate() {
                                         params_.contact_estimator_acceleration,
                                         params_.acceleration_filter_time};
   contact_estimator_.update(*model_, *contacts_, tau_meas_, params_.dt, cp);  // Eq. 18
-  for (int i = 0; i < nf_; ++i) legs_.set_contact(i, contact_estimator_.contact(i));
+  for (int i = 0; i < nf_; ++i) legs_.set_contact(i, contact_estimator_.contact(i), params_.dt);
   height_estimator_.update(*model_, legs_.stance_flags(), params_.height_estimate_rate, params_.dt);
+  for (int i = 0; i < nf_; ++i) contact_flags_[i] = legs_[i].contact;
+  velocity_estimator_.update(*model_, legs_.stance_flags(), contact_flags_, params_.dt, params_.velocity_filter_time,
+                              params_.velocity_consensus_gate);
   if (mode_ == LocomotionMode::Standing || mode_ == LocomotionMode::Walking) {
     terrain_estimator_.update(*model_, legs_.stance_flags(), params_.terrain_estimation, params_.dt,
                               params_.terrain_filter_time, params_.terrain_max_inclination);
@@ -289,7 +296,7 @@ void LocomotionController::locomote() {
   // otherwise asks the first stride for the full speed) and the legs' reach.
   const bool walking = mode_ == LocomotionMode::Walking;
   shaper_.shape_twist(walking && walk_requested_ ? command_.twist : Eigen::Vector3d::Zero(),
-                      scheduler_.gait().stance_time(), hip_radius_, params_);
+                      scheduler_.gait().stance_time(), scheduler_.gait().max_speed, hip_radius_, params_);
   if (walking) {
     step_gait();
     plan_swings();
@@ -310,9 +317,18 @@ void LocomotionController::step_gait() {
   if (walk_requested_ && !scheduler_.running()) scheduler_.start();
   if (!walk_requested_ && scheduler_.running()) scheduler_.stop();
   scheduler_.step(params_.dt, triggers_);
-  const LegTransitionRules rules{params_.haptic_enable_phase, params_.touchdown_timeout_phase,
-                                 params_.liftoff_min_stance_fraction, params_.min_stance_legs};
-  legs_.step(params_.dt, f_sw, scheduler_.gait().stance_time(), triggers_, scheduler_.running(), rules, *this);
+  // A lift-off leaves at least the support the gait's schedule keeps (a crawl: three legs), and
+  // never fewer than min_stance_legs.
+  const int support = std::max(params_.min_stance_legs, nf_ - scheduler_.gait().max_concurrent_swings());
+  const LegTransitionRules rules{params_.haptic_enable_phase, params_.contact_confirm_time,
+                                 params_.touchdown_timeout_phase,
+                                 params_.liftoff_min_stance_fraction, support,
+                                 params_.liftoff_support_wait};
+  // In a new gait's first cycle, a leg not ready for its trigger waits for its next turn: queued,
+  // it would lift out of the new gait's order (after a trot, a crawl's two left legs in a row).
+  const bool queue = scheduler_.cycles_since_change() > 0;
+  legs_.step(params_.dt, f_sw, scheduler_.gait().stance_time(), triggers_, scheduler_.running(), rules, *this,
+             queue);
 }
 
 void LocomotionController::on_touchdown(int leg, bool) {
@@ -330,13 +346,32 @@ void LocomotionController::plan_swings() {
   sp.reach_depth = params_.reach_depth;
   sp.heading_rate_filter_time = params_.heading_rate_filter_time;
   sp.terrain_roll_pitch = params_.terrain_rpy.head<2>() + terrain_estimator_.roll_pitch();
+  // Raibert's heuristic on the odometry: step ahead of the base by how much faster it moves
+  // than commanded, so that a push is caught by the next footholds. Only the error's change is
+  // fed back (minus its mean over foothold_feedback_time): a lasting lag (uphill, a slow trot)
+  // would otherwise pull every foothold back, and the trot fell on 15-degree slopes.
+  const Eigen::Vector3d v_h = model_->rotation_horizontal_to_world().transpose() * velocity_estimator_.velocity_world();
+  const Eigen::Vector2d error = v_h.head<2>() - shaper_.twist().head<2>();
+  low_pass(velocity_error_mean_, error, params_.dt, params_.foothold_feedback_time);
+  if (params_.foothold_feedback_gain > 0.0) {
+    Eigen::Vector2d fb = params_.foothold_feedback_gain * (error - velocity_error_mean_);
+    const double norm = fb.norm();
+    if (norm > params_.foothold_feedback_max) fb *= params_.foothold_feedback_max / norm;
+    sp.foothold_feedback = fb;
+  }
   swing_.plan(*model_, legs_, shaper_.twist(), scheduler_.gait().swing_frequency(), params_.dt, sp,
               foot_ref_, foot_vel_ref_);
 }
 
 void LocomotionController::set_task_references() {
+  // The friction cones (Eq. 10) about the terrain's normal: the estimated (or given) roll and
+  // pitch of the terrain, in H. On a slope a cone about the vertical lets the feet slip uphill.
+  const Eigen::Vector2d terrain_rp = params_.terrain_rpy.head<2>() + terrain_estimator_.roll_pitch();
+  const Eigen::Vector3d normal =
+      model_->rotation_horizontal_to_world() * rotation_from_rpy(terrain_rp.x(), terrain_rp.y(), 0.0).col(2);
   // Phase-scheduled postural gains (Sec. 5); swing legs as joint impedances (Appendix A).
   for (int i = 0; i < nf_; ++i) {
+    contacts_->set_normal(i, normal);
     const LegState& l = legs_[i];
     const bool swing = l.phase == LegPhase::Swing;
     const auto& leg = model_->leg_joints(i);

@@ -59,6 +59,13 @@ void LocomotionParameters::validate(int n, int n_feet) const {
   detail::check_non_negative(reach_depth, "LocomotionParameters.reach_depth", "m");
   detail::check_non_negative(touchdown_timeout_phase, "LocomotionParameters.touchdown_timeout_phase");
   detail::check_non_negative(load_time, "LocomotionParameters.load_time", "s");
+  detail::check_non_negative(foothold_feedback_gain, "LocomotionParameters.foothold_feedback_gain", "s");
+  detail::check_non_negative(foothold_feedback_max, "LocomotionParameters.foothold_feedback_max", "m");
+  detail::check_positive(foothold_feedback_time, "LocomotionParameters.foothold_feedback_time");
+  detail::check_positive(velocity_filter_time, "LocomotionParameters.velocity_filter_time");
+  detail::check_positive(velocity_consensus_gate, "LocomotionParameters.velocity_consensus_gate");
+  detail::check_non_negative(contact_confirm_time, "LocomotionParameters.contact_confirm_time", "s");
+  detail::check_non_negative(liftoff_support_wait, "LocomotionParameters.liftoff_support_wait", "s");
   detail::check_range(haptic_enable_phase, 0.0, 1.0, "LocomotionParameters.haptic_enable_phase");
   detail::check_range(safety_min_height_fraction, 0.0, 1.0, "LocomotionParameters.safety_min_height_fraction");
   detail::check_range(damping_torque_fraction, 0.0, 1.0, "LocomotionParameters.damping_torque_fraction");

@@ -26,6 +26,7 @@ void visit(const LocomotionController& c, V& v) {
   v.per_foot("leg_phase", nf, [&](int i) { return static_cast<double>(c.leg_phase(i)); });
   v.per_foot("swing_phase", nf, [&](int i) { return c.swing_phase(i); });
   v.per_foot("contact_detected", nf, [&](int i) { return c.contact_detected(i) ? 1.0 : 0.0; });
+  v.per_foot("slip_detected", nf, [&](int i) { return c.slip_detected(i) ? 1.0 : 0.0; });
   v.per_foot_xyz("force_estimate", nf, [&](int i, int k) { return c.estimated_forces()(k, i); });
   v.per_foot_xyz("foot_reference", nf, [&](int i, int k) { return c.foot_reference()(k, i); });
   v.per_foot_xyz("wbc_force", nf, [&](int i, int k) { return F(3 * i + k); });
@@ -42,6 +43,9 @@ void visit(const LocomotionController& c, V& v) {
   v.scalar("time_qp_solve_us", [&] { return c.wbc().timings().qp_solve_us; });
   v.scalar("terrain_roll", [&] { return c.terrain_inclination().x(); });
   v.scalar("terrain_pitch", [&] { return c.terrain_inclination().y(); });
+  v.scalar("velocity_estimate_x", [&] { return c.estimated_velocity().x(); });
+  v.scalar("velocity_estimate_y", [&] { return c.estimated_velocity().y(); });
+  v.scalar("velocity_estimate_z", [&] { return c.estimated_velocity().z(); });
 }
 
 /// Collects the names ("leg_phase_2", "force_estimate_0_z", "tau_11").

@@ -110,6 +110,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--noise", default="none", choices=["none", "realistic"], help="sensor noise")
     r.add_argument("--start", default="lying", choices=["lying", "drop"])
     r.add_argument("--friction", type=_positive, default=None, help="ground friction coefficient (default 0.8)")
+    r.add_argument("--mu", type=_positive, default=None,
+                   help="the controller's friction coefficient (default the profile's, 0.8): the floor's, or lower")
     r.add_argument("--delay", type=_time, default=0.0, help="actuation delay [s], unknown to the controller")
     r.add_argument("--payload", type=_non_negative, default=0.0, help="mass on the trunk [kg], unknown to the controller")
     r.add_argument("--log", help="log path: .npz (default runs/ROBOT_STACK_TIME.npz) or a folder for CSV")

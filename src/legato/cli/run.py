@@ -87,7 +87,7 @@ def run_command(args) -> int:
             print("legato run --viewer: no display (DISPLAY and WAYLAND_DISPLAY are unset); "
                   "run headless without --viewer", file=sys.stderr)
             return 2
-    controller = make_locomotion(args.robot, stack=args.stack, backend=args.backend)
+    controller = make_locomotion(args.robot, stack=args.stack, backend=args.backend, friction=getattr(args, "mu", None))
     from legato.sim.plant import PlantOptions
 
     plant = PlantOptions(friction=getattr(args, "friction", None), actuation_delay=getattr(args, "delay", 0.0),
@@ -106,6 +106,7 @@ def run_command(args) -> int:
         return _run_viewer(sim, schedule, args)
     if not quiet:
         conditions = "".join([f", friction {plant.friction:g}" if plant.friction else "",
+                              f", controller friction {args.mu:g}" if getattr(args, "mu", None) else "",
                               f", actuation delay {1000 * plant.actuation_delay:g} ms" if plant.actuation_delay else "",
                               f", payload {plant.payload_kg:g} kg" if plant.payload_kg else ""])
         print(f"legato run: {sim.robot}, stack {sim.stack}, {args.duration:.1f} s walking after a "

@@ -14,6 +14,7 @@
 #include "legato/controller/parameters.hpp"
 #include "legato/controller/safety.hpp"
 #include "legato/estimation/base_height.hpp"
+#include "legato/estimation/base_velocity.hpp"
 #include "legato/estimation/contact_force.hpp"
 #include "legato/estimation/terrain_plane.hpp"
 #include "legato/gait/leg_state_machine.hpp"
@@ -128,6 +129,11 @@ class LocomotionController : private LegTransitionHandler {
   /// Estimated terrain roll and pitch in H [rad] (zero unless terrain_estimation).
   const Eigen::Vector2d& terrain_inclination() const { return terrain_estimator_.roll_pitch(); }
   const FootholdPlan& foothold(int leg) const { return swing_.plan_of(leg); }
+  /// The base's linear velocity from leg odometry (encoders and gyro), in W [m/s]: the foothold
+  /// feedback's input (estimation/base_velocity.hpp).
+  const Eigen::Vector3d& estimated_velocity() const { return velocity_estimator_.velocity_world(); }
+  /// The stance foot's odometry disagreed with the others' this tick (it slips, or is not down).
+  bool slip_detected(int leg) const { return velocity_estimator_.slipping(leg); }
   const Vector& torques() const { return tau_; }
   int late_touchdowns() const { return legs_.late_touchdowns(); }  ///< swings ended by the timeout
   int touchdowns() const { return legs_.touchdowns(); }
@@ -185,6 +191,9 @@ class LocomotionController : private LegTransitionHandler {
   ContactEstimator contact_estimator_;
   HeightEstimator height_estimator_;
   TerrainEstimator terrain_estimator_;
+  BaseVelocityEstimator velocity_estimator_;
+  Eigen::Vector2d velocity_error_mean_ = Eigen::Vector2d::Zero();  ///< foothold feedback's, in H
+  std::vector<bool> contact_flags_;
   // Walking pattern generator (Sec. 3).
   GaitScheduler scheduler_;
   Eigen::VectorXi triggers_;

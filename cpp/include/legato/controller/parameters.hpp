@@ -14,6 +14,9 @@ struct LocomotionParameters {
   double dt = 0.001;                 ///< control period [s] (1 kHz, Sec. 4.4)
   double contact_threshold = 50.0;   ///< haptic touch-down, normal force [N] (Sec. 4.3)
   double haptic_enable_phase = 0.5;  ///< contact detection off before this swing phase (Sec. 4.3)
+  /// A touch-down needs the contact detected for this long without a break [s] (not in the
+  /// paper): on a fast swing, Eq. 18 spikes past the threshold for single ticks.
+  double contact_confirm_time = 0.003;
   double step_height = 0.1;          ///< H_s [m] (Table 2)
   double clik_gain = 10.0;           ///< P [1/s] (Table 2)
   double reach_depth = 0.1;          ///< reaching below the lift-off height [m] (Sec. 3.3)
@@ -53,6 +56,10 @@ struct LocomotionParameters {
   /// "step cycle completed", loosened so that a late touch-down delays the next swing by at most
   /// half a stance).
   double liftoff_min_stance_fraction = 0.5;
+  /// A lift-off waits, up to this long [s], until the legs that stay (min_stance_legs, or the
+  /// gait's support) have detected contacts: a leg that touched down by the time-out or bounced
+  /// off its touch-down holds no weight yet. 0: lift-offs follow the schedule only.
+  double liftoff_support_wait = 0.1;
   /// Eq. 18 with the inertial term (footnote 12), from filtered encoder and gyro differences.
   bool contact_estimator_acceleration = true;
   double acceleration_filter_time = 0.01;  ///< its low-pass time constant [s]
@@ -61,15 +68,31 @@ struct LocomotionParameters {
   /// exchanges (measured: HyQ's trot then falls); the output is clipped to the limits instead,
   /// and `saturated_ticks` counts it.
   bool torque_limits = false;
-  /// At touch-down, the landing leg's reference inherits the stance legs' mean horizontal
-  /// tracking error (the base's lag), so a support exchange does not reset it.
+  /// At touch-down, the landing leg's reference inherits the stance legs' horizontal tracking
+  /// error (the base's lag, a planar rigid motion fitted to the stance feet), so a support
+  /// exchange does not reset it.
   bool carry_stance_lag = true;
-  double max_stance_lag = 0.1;  ///< the carried lag is clamped to this length [m]
+  /// The carried lag is clamped to this length [m]. 0.1 m let a turning trot build up a lag that
+  /// threw it over (3 of 32 random commands fell); 0.04 m keeps the speed within 2 % (HyQ) and
+  /// 13 % (ANYmal) at 0.5 m/s, and none of 96 fell.
+  double max_stance_lag = 0.04;
   /// Virtual footholds (Fig. 6) centred on the nominal posture's centre of mass.
   bool center_footholds_on_com = true;
   /// Low-pass time constant of the swing frame's heading rate (Eq. 28) [s]: the heading is
   /// re-planned every tick and its raw difference is noisy.
   double heading_rate_filter_time = 0.02;
+  /// Foothold feedback (not in the paper, which plans footholds from the command only): each
+  /// swing's foothold moves by gain x (v - v_cmd) [s x m/s], v the base velocity from leg
+  /// odometry (estimation/base_velocity.hpp) in H, at most foothold_feedback_max [m] from the
+  /// commanded one; re-planned every tick, so a pushed robot steps where it is going. 0: the paper.
+  double foothold_feedback_gain = 0.05;
+  double foothold_feedback_max = 0.15;
+  /// The feedback acts on the velocity error minus its low-passed mean, of this time constant [s].
+  double foothold_feedback_time = 1.0;
+  double velocity_filter_time = 0.02;  ///< the odometry's low-pass time constant [s]
+  /// Feet whose odometry disagrees by more than this [m/s] are outliers (slipping, or not
+  /// really down): the odometry takes the consensus (estimation/base_velocity.hpp).
+  double velocity_consensus_gate = 0.3;
   double stance_kp = 500.0, stance_kd = 20.0;       ///< postural gains in stance (Sec. 5)
   double swing_kp = 300.0;                          ///< postural Kp in swing
   Eigen::Vector3d swing_kd = Eigen::Vector3d(8.0, 12.0, 5.0);  ///< per leg joint (HAA, HFE, KFE)
