@@ -1,0 +1,124 @@
+// The legs' state machines (Fig. 5) with the transition rules of issue 10, driven tick by tick:
+// a touch-down needs an unbroken contact for contact_confirm_time (a one-tick spike of Eq. 18
+// does not end a swing), a lift-off waits for the staying legs' contacts up to support_wait_max,
+// and a trigger that finds its leg not ready is dropped when queue_unready is false.
+#include <cstdio>
+#include <vector>
+
+#include "legato/gait/leg_state_machine.hpp"
+
+namespace {
+
+int failures = 0;
+
+void check(bool ok, const char* what) {
+  if (!ok) {
+    std::printf("FAILED: %s\n", what);
+    ++failures;
+  }
+}
+
+struct Recorder final : legato::LegTransitionHandler {
+  std::vector<int> touchdowns, liftoffs;
+  void on_touchdown(int leg, bool) override { touchdowns.push_back(leg); }
+  void on_liftoff(int leg) override { liftoffs.push_back(leg); }
+};
+
+constexpr double kDt = 0.001;
+
+/// Lifts `leg` of a 4-leg set off: the others stand with contact.
+void lift(legato::LegStateMachines& legs, int leg, const legato::LegTransitionRules& rules, Recorder& rec) {
+  Eigen::VectorXi trig = Eigen::VectorXi::Zero(4);
+  trig(leg) = 1;
+  for (int i = 0; i < 4; ++i) legs.set_contact(i, i != leg, kDt);
+  legs.advance_clocks(1.0);  // every leg has stood long enough
+  legs.step(kDt, 2.0, 0.5, trig, true, rules, rec);
+}
+
+void touchdown_needs_an_unbroken_contact() {
+  legato::LegTransitionRules rules;
+  rules.contact_confirm_time = 0.003;
+  legato::LegStateMachines legs(4);
+  Recorder rec;
+  lift(legs, 0, rules, rec);
+  check(legs[0].phase == legato::LegPhase::Swing, "leg 0 lifts off");
+  const Eigen::VectorXi none = Eigen::VectorXi::Zero(4);
+  // Past the haptic phase (s >= 0.5 at 2 Hz: 250 ticks), a contact for one tick, then none.
+  for (int k = 0; k < 260; ++k) legs.step(kDt, 2.0, 0.5, none, true, rules, rec);
+  legs.set_contact(0, true, kDt);
+  legs.step(kDt, 2.0, 0.5, none, true, rules, rec);
+  legs.set_contact(0, false, kDt);
+  legs.step(kDt, 2.0, 0.5, none, true, rules, rec);
+  check(legs[0].phase == legato::LegPhase::Swing, "a one-tick contact does not end the swing");
+  check(legs[0].contact_time == 0.0, "a broken contact restarts its clock");
+  // Three unbroken ticks do.
+  for (int k = 0; k < 3; ++k) {
+    legs.set_contact(0, true, kDt);
+    legs.step(kDt, 2.0, 0.5, none, true, rules, rec);
+    check((k < 2) == (legs[0].phase == legato::LegPhase::Swing), "touch-down on the third tick of contact");
+  }
+  check(rec.touchdowns.size() == 1 && legs.late_touchdowns() == 0, "one haptic touch-down");
+  // Without the rule (0 s), a single tick is enough: the paper's Fig. 5.
+  rules.contact_confirm_time = 0.0;
+  lift(legs, 1, rules, rec);
+  for (int k = 0; k < 260; ++k) legs.step(kDt, 2.0, 0.5, none, true, rules, rec);
+  legs.set_contact(1, true, kDt);
+  legs.step(kDt, 2.0, 0.5, none, true, rules, rec);
+  check(legs[1].phase == legato::LegPhase::Stance, "contact_confirm_time 0: one tick ends the swing");
+}
+
+void liftoff_waits_for_the_supporting_contacts() {
+  legato::LegTransitionRules rules;
+  rules.min_stance_legs = 2;
+  rules.support_wait_max = 0.01;
+  legato::LegStateMachines legs(4);
+  Recorder rec;
+  Eigen::VectorXi trig = Eigen::VectorXi::Zero(4);
+  trig(0) = trig(3) = 1;  // a trot's diagonal pair
+  legs.advance_clocks(1.0);
+  // The staying legs (1, 2): only one has a contact.
+  legs.set_contact(0, true, kDt);
+  legs.set_contact(1, true, kDt);
+  legs.set_contact(2, false, kDt);
+  legs.set_contact(3, true, kDt);
+  legs.step(kDt, 2.0, 0.5, trig, true, rules, rec);
+  check(legs[0].phase == legato::LegPhase::Stance && legs[3].phase == legato::LegPhase::Stance,
+        "the pair waits while one staying leg has no contact");
+  const Eigen::VectorXi none = Eigen::VectorXi::Zero(4);
+  int ticks = 1;
+  while (legs[0].phase == legato::LegPhase::Stance && ticks < 100) {
+    legs.step(kDt, 2.0, 0.5, none, true, rules, rec);
+    ++ticks;
+  }
+  check(ticks >= 10 && ticks <= 12, "it waits support_wait_max (10 ticks), then lifts off");
+  check(legs[3].phase == legato::LegPhase::Swing, "the pair lifts off together");
+  // With the contact, no wait.
+  legato::LegStateMachines again(4);
+  again.advance_clocks(1.0);
+  for (int i = 0; i < 4; ++i) again.set_contact(i, true, kDt);
+  again.step(kDt, 2.0, 0.5, trig, true, rules, rec);
+  check(again[0].phase == legato::LegPhase::Swing, "supported: lifts off at once");
+}
+
+void an_unready_trigger_is_dropped_when_asked() {
+  legato::LegTransitionRules rules;
+  Eigen::VectorXi trig = Eigen::VectorXi::Zero(4);
+  trig(0) = 1;
+  Recorder rec;
+  for (bool queue : {true, false}) {
+    legato::LegStateMachines legs(4);  // time in stance 0 < min_stance_fraction x 0.5 s
+    for (int i = 0; i < 4; ++i) legs.set_contact(i, true, kDt);
+    legs.step(kDt, 2.0, 0.5, trig, true, rules, rec, queue);
+    check(legs[0].pending == queue, queue ? "queued" : "dropped");
+  }
+}
+
+}  // namespace
+
+int main() {
+  touchdown_needs_an_unbroken_contact();
+  liftoff_waits_for_the_supporting_contacts();
+  an_unready_trigger_is_dropped_when_asked();
+  if (failures == 0) std::printf("leg state machine: all checks passed\n");
+  return failures == 0 ? 0 : 1;
+}

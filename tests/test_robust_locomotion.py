@@ -1,0 +1,211 @@
+"""Robust locomotion (issue 10): gait switches at any phase, the crawl's speed envelope, leg
+odometry against MuJoCo's ground truth, and the foothold feedback that uses it. Seeds and
+commands here are not the ones the defaults were tuned on (those are in the closing notes)."""
+import dataclasses
+
+import numpy as np
+import pytest
+
+import legato
+from legato import errors
+from legato.robots import load_profile
+from legato.sim.runner import CommandPoint, CommandSchedule, Simulation
+
+
+def random_switches(seed, duration):
+    """trot <-> crawl every 3-5 s, each switch with a new command inside the crawl's envelope."""
+    rng = np.random.default_rng(seed)
+    t, gait = 0.0, "trot"
+    points = [CommandPoint(t=0.0, gait=gait, walk=True, vx=float(rng.choice([0.0, 0.15, 0.25])))]
+    while True:
+        t += float(rng.uniform(3.0, 5.0))
+        if t >= duration:
+            return points
+        gait = "crawl" if gait == "trot" else "trot"
+        points.append(CommandPoint(t=round(t, 3), gait=gait, vx=float(rng.uniform(-0.1, 0.3)),
+                                   vy=float(rng.uniform(-0.08, 0.08)), yaw_rate=float(rng.uniform(-0.15, 0.15))))
+
+
+@pytest.mark.parametrize("stack", ["S1", "S3"])
+@pytest.mark.parametrize("robot", ["hyq", "anymal_c"])
+def test_60_s_of_random_gait_switches_do_not_fall(robot, stack):
+    seed = 1000 + 10 * ("anymal" in robot) + (stack == "S3")
+    points = random_switches(seed, 60.0)
+    assert len(points) >= 12
+    log = Simulation(robot, stack=stack, seed=seed).run(60.0, CommandSchedule(points))
+    s = log.summary
+    assert not s["fell"], f"fell at {s['fall_time_s']:.2f} s of walking"
+    assert not s["safe_mode_reason"], s["safe_mode_reason"]
+    assert s["non_foot_contact_ticks"] == 0
+
+
+def test_crawl_speed_is_capped_by_the_gait():
+    sim = Simulation("anymal_c", stack="S1")
+    cap = next(g for g in sim.ctrl.gaits if g.name == "crawl").max_speed
+    assert cap == pytest.approx(0.25)  # the profile's [gaits.crawl] max_speed
+    log = sim.run(6.0, CommandSchedule([CommandPoint(t=0.0, gait="crawl", walk=True, vx=0.6, yaw_rate=0.3)]))
+    assert not log.summary["fell"]
+    model = sim.ctrl.model
+    hip_radius = max(np.linalg.norm(model.hip_position_base(i)[:2]) for i in range(model.n_feet))
+    twist = sim.ctrl.twist
+    # |v| + |yaw rate| r_hip is the cap; the command's direction is kept (vx : yaw rate = 2 : 1).
+    assert twist[0] / twist[2] == pytest.approx(2.0, rel=1e-6)
+    assert twist[0] + abs(twist[2]) * hip_radius == pytest.approx(cap, rel=1e-6)
+    trot = Simulation("anymal_c", stack="S1")
+    trot.run(6.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.6, yaw_rate=0.3)]))
+    assert trot.ctrl.twist[0] > 2 * twist[0]  # the trot has no such cap
+
+
+def test_gait_max_speed_is_checked():
+    g = legato.Gait.crawl()
+    g.max_speed = -0.1
+    with pytest.raises(errors.InvalidParameterError, match="max_speed must be a finite number >= 0 m/s"):
+        g.validate(4)
+    g.max_speed = float("nan")
+    with pytest.raises(errors.InvalidParameterError, match="max_speed"):
+        g.validate(4)
+    g.max_speed = 0.0  # no cap
+    g.validate(4)
+
+
+def test_profile_gait_keys_are_checked():
+    profile = dataclasses.replace(load_profile("hyq"), gaits={"crawl": {"cycle_time": 1.2, "max_sped": 0.2}})
+    with pytest.raises(errors.UnknownNameError, match=r"\[gaits.crawl\]: unknown keys \['max_sped'\]"):
+        legato.locomotion.profile_gaits(profile)
+
+
+def test_new_parameters_are_checked():
+    for name, value in (("contact_confirm_time", -0.001), ("liftoff_support_wait", float("nan")),
+                        ("foothold_feedback_gain", -0.1), ("foothold_feedback_max", -1.0),
+                        ("velocity_filter_time", 0.0), ("velocity_consensus_gate", 0.0)):
+        p = legato.LocomotionParameters()
+        setattr(p, name, value)
+        with pytest.raises(errors.InvalidParameterError, match=f"LocomotionParameters.{name}"):
+            p.validate(12, 4)
+
+
+@pytest.mark.parametrize("robot, gait, v", [("hyq", "trot", (0.3, 0.0)), ("anymal_c", "trot", (0.0, 0.2)),
+                                            ("anymal_c", "crawl", (0.2, 0.0))])
+def test_leg_odometry_tracks_mujocos_base_velocity(robot, gait, v):
+    log = Simulation(robot, stack="S1", seed=3).run(
+        8.0, CommandSchedule([CommandPoint(t=0.0, gait=gait, walk=True, vx=v[0], vy=v[1])]))
+    c = log.columns["controller"]
+    est = log.arrays["controller"][:, [c.index(f"velocity_estimate_{a}") for a in "xyz"]]
+    true = log.arrays["qvel"][:, :3]  # MuJoCo's free joint: the trunk's linear velocity in W
+    walking = log.t >= log.walk_start + 2.0
+    err = est[walking] - true[walking]
+    mean_err = np.abs(err.mean(axis=0))
+    rms = np.sqrt((err ** 2).mean(axis=0))
+    assert mean_err.max() < 0.03, f"mean error {mean_err} m/s"
+    assert rms.max() < 0.1, f"RMS error {rms} m/s"
+    moving = int(np.argmax(np.abs(v)))
+    assert np.corrcoef(est[walking, moving], true[walking, moving])[0, 1] > 0.7
+
+
+def slip_statistics(log):
+    """The fraction of stance ticks with a detected contact that the odometry flags as slipping,
+    and MuJoCo's foot speeds on flagged and unflagged such ticks."""
+    c, a = log.columns["controller"], log.arrays["controller"]
+    flags = a[:, [c.index(f"slip_detected_{i}") for i in range(4)]] > 0.5
+    down = (a[:, [c.index(f"leg_phase_{i}") for i in range(4)]] < 0.5) & \
+        (a[:, [c.index(f"contact_detected_{i}") for i in range(4)]] > 0.5)
+    down &= (log.t >= log.walk_start + 1.0)[:, None]
+    feet = log.arrays["feet"].reshape(-1, 4, 3)
+    speed = np.linalg.norm(np.gradient(feet, log.meta["dt"], axis=0)[:, :, :2], axis=2)
+    return (flags & down).sum() / down.sum(), np.median(speed[flags & down]), np.median(speed[~flags & down])
+
+
+def test_odometry_flags_slipping_feet_and_keeps_the_consensus():
+    """mu 0.2 under the feet (and in the cones), a 0.3 m/s trot: HyQ's feet slide at three times
+    the rate of a normal floor. The feet the odometry flags are the ones MuJoCo sees sliding,
+    and the estimate stays near MuJoCo's velocity."""
+    from legato.sim.plant import PlantOptions
+
+    cmd = [CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)]
+    normal = Simulation("hyq", stack="S1", seed=5).run(8.0, CommandSchedule(cmd))
+    icy = Simulation("hyq", legato.make_locomotion("hyq", friction=0.2), seed=5,
+                     plant=PlantOptions(friction=0.2)).run(8.0, CommandSchedule(cmd))
+    assert not icy.summary["fell"]
+    frac_normal, _, _ = slip_statistics(normal)
+    frac_icy, flagged, unflagged = slip_statistics(icy)
+    assert frac_normal < 0.12  # support exchanges: a landing or lifting foot still moves
+    assert frac_icy > 2 * frac_normal
+    assert flagged > 4 * unflagged, (flagged, unflagged)
+    c = icy.columns["controller"]
+    est = icy.arrays["controller"][:, [c.index(f"velocity_estimate_{a}") for a in "xy"]]
+    walking = icy.t >= icy.walk_start + 2.0
+    err = est[walking] - icy.arrays["qvel"][walking, :2]
+    assert np.sqrt((err ** 2).mean(axis=0)).max() < 0.12
+
+
+def test_foothold_feedback_follows_the_odometry():
+    """A lateral kick: the swings' footholds move along it by gain x (e - mean(e)), e the odometry's
+    velocity minus the shaped command in H and mean(e) its low-pass over foothold_feedback_time
+    (replicated here), at most foothold_feedback_max; with the gain 0, the paper's planner."""
+    from legato.sim.plant import Disturbance
+
+    def run(gain):
+        sim = Simulation("hyq", stack="S1", seed=2)
+        sim.ctrl.set_parameters(foothold_feedback_gain=gain)
+        p = sim.ctrl.parameters
+        rows, state = [], {"mean": None}
+
+        def record(s, k):
+            ctrl = s.ctrl
+            if ctrl.mode != legato.LocomotionMode.WALKING:
+                state["mean"] = None
+                return
+            yaw = ctrl.model.base_yaw
+            v = ctrl.estimated_velocity
+            v_h = np.array([np.cos(yaw) * v[0] + np.sin(yaw) * v[1], -np.sin(yaw) * v[0] + np.cos(yaw) * v[1]])
+            e = v_h - np.asarray(ctrl.twist)[:2]
+            mean = np.zeros(2) if state["mean"] is None else state["mean"]
+            state["mean"] = mean = mean + p.dt / (p.dt + p.foothold_feedback_time) * (e - mean)
+            expected = gain * (e - mean)
+            if np.linalg.norm(expected) > p.foothold_feedback_max:
+                expected *= p.foothold_feedback_max / np.linalg.norm(expected)
+            for i in range(4):
+                if ctrl.leg_phase(i) == legato.LegPhase.SWING:
+                    rows.append((k, *np.asarray(ctrl.foothold(i).feedback), *expected))
+
+        sim.run(3.3, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.2)]),
+                disturbances=[Disturbance(t=3.0, velocity=(0.0, 0.4, 0.0))], viewer=record)
+        return np.array(rows), sim
+
+    fb, sim = run(0.05)
+    np.testing.assert_allclose(fb[:, 1:3], fb[:, 3:5], atol=1e-9)
+    assert np.abs(fb[:, 1:3]).max() <= sim.ctrl.parameters.foothold_feedback_max + 1e-12
+    kick = 6000  # the tick of the kick: walk_start 3 s + 3 s
+    just_after = fb[(fb[:, 0] > kick + 30) & (fb[:, 0] < kick + 60)]  # the odometry filters over 20 ms
+    assert len(just_after) > 10 and just_after[:, 2].min() > 0.01, "the footholds move along the kick"
+    fb0, _ = run(0.0)
+    assert np.all(fb0[:, 1:3] == 0.0)
+
+
+def test_friction_cones_follow_the_terrain_normal():
+    """Eq. 10's cones about the terrain's normal: the given (terrain_rpy) plus the estimated
+    roll and pitch, in H, turned into W by the base's yaw."""
+    sim = Simulation("hyq", stack="S1")
+    sim.ctrl.set_parameters(terrain_rpy=np.array([0.1, 0.2, 0.0]))
+    sim.run(0.5, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=False)]))
+    r, p, y = 0.1, 0.2, sim.ctrl.model.base_yaw
+    expected = [np.cos(y) * np.sin(p) * np.cos(r) + np.sin(y) * np.sin(r),
+                np.sin(y) * np.sin(p) * np.cos(r) - np.cos(y) * np.sin(r), np.cos(p) * np.cos(r)]
+    for i in range(4):
+        np.testing.assert_allclose(sim.ctrl.contacts.parameters(i).normal, expected, atol=1e-4)
+
+
+@pytest.mark.parametrize("robot", ["hyq", "anymal_c"])
+def test_a_slippery_floor_walks_with_the_controllers_friction_set_to_it(robot):
+    """mu 0.3 under the feet, 0.3 m/s: with the cones at the profile's 0.8, ANYmal falls
+    (measured); told the floor's friction, both robots walk at over half the command."""
+    from legato.sim.plant import PlantOptions
+
+    ctrl = legato.make_locomotion(robot, friction=0.3)
+    assert ctrl.contacts.parameters(0).friction == 0.3
+    sim = Simulation(robot, ctrl, seed=4, plant=PlantOptions(friction=0.3))
+    log = sim.run(12.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)]))
+    assert not log.summary["fell"]
+    assert log.summary["mean_velocity"]["vx"] > 0.15
+    with pytest.raises(errors.InvalidParameterError, match="friction must be a finite number > 0"):
+        legato.make_locomotion(robot, friction=0.0)
