@@ -14,6 +14,7 @@ import argparse
 import math
 import sys
 
+from legato.cli import robustness as robustness_cli
 from legato.cli import run as run_cli
 from legato.cli import scenarios as scenarios_cli
 from legato.cli import tools
@@ -133,6 +134,15 @@ def _parser() -> argparse.ArgumentParser:
     ss.add_argument("--duration", type=_seconds, help="shorten every scenario to this walking time [s]")
     ss.add_argument("--video", action="store_true")
     ss.set_defaults(func=scenarios_cli.scenarios_command)
+    rb = sub.add_parser("robustness", help="the robustness battery: pushes, friction, delay, payload, noise, "
+                        "terrain seeds, slopes, gait switches, random twists; results.md, results.json, margins.png")
+    rb.add_argument("--robot", default="hyq,anymal_c", help="robots, comma-separated (default hyq,anymal_c)")
+    rb.add_argument("--stack", default="S1", help="stacks, comma-separated: S1, S3 or S1,S3 (default S1)")
+    rb.add_argument("--checks", default=None, help="checks, comma-separated (default all): " + ", ".join(robustness_cli.checks()))
+    rb.add_argument("--quick", action="store_true", help="a short subset (CI's): fewer seeds and phases, no bisection")
+    rb.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
+    rb.add_argument("--out", default="runs/robustness")
+    rb.set_defaults(func=robustness_cli.robustness_command)
     w = sub.add_parser("wbc-demo", help="HyQ standing: one WBC solve per stack")
     w.add_argument("--robot", default="hyq")
     w.set_defaults(func=tools.wbc_demo_command)

@@ -1,0 +1,303 @@
+"""The robustness battery (`legato robustness`, issue 10): the conditions a new user tries, on
+seeds and phases no scenario file names, with MuJoCo's ground truth. Each check is a list of
+independent trials (one simulation each, run in parallel); a margin (a kick's size, an actuation
+delay) is found by bisection within one trial.
+
+    >>> from legato.eval.robustness import run_battery
+    >>> report = run_battery(["hyq"], ["S1"], quick=True, workers=2)
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import multiprocessing as mp
+import time
+from pathlib import Path
+
+import numpy as np
+
+from legato.errors import InvalidParameterError
+
+__all__ = ["Trial", "CHECKS", "QUICK_CHECKS", "trials", "run_trial", "run_battery", "results_markdown"]
+
+#: The trot's envelope the random-twist check draws from (README, Robustness).
+TWIST_ENVELOPE = {"vx": (-0.3, 0.6), "vy": (-0.3, 0.3), "yaw_rate": (-0.5, 0.5)}
+#: The crawl's (its max_speed caps |v| + |yaw rate| r_hip at 0.25 m/s).
+CRAWL_ENVELOPE = {"vx": (-0.1, 0.3), "vy": (-0.08, 0.08), "yaw_rate": (-0.15, 0.15)}
+
+
+@dataclasses.dataclass(frozen=True)
+class Trial:
+    """One simulation of one check: `params` says what it varies."""
+
+    check: str
+    robot: str
+    stack: str
+    seed: int
+    params: tuple = ()  # (key, value) pairs, hashable and JSON-friendly
+
+    def get(self, key, default=None):
+        return dict(self.params).get(key, default)
+
+
+def _twists(robot, stack, n, seed0):
+    rng = np.random.default_rng(seed0)
+    out = []
+    for k in range(n):
+        cmd = tuple((key, round(float(rng.uniform(*TWIST_ENVELOPE[key])), 3)) for key in ("vx", "vy", "yaw_rate"))
+        out.append(Trial("twists", robot, stack, seed0 + k, cmd + (("duration", 8.0),)))
+    return out
+
+
+#: Each check: (what it runs, the trials for a robot, a stack and quick or full).
+CHECKS = {
+    "twists": "random twists inside the trot's envelope, 8 s each",
+    "switches": "trot <-> crawl switches every 3-5 s with random commands inside the crawl's envelope",
+    "kick": "lateral velocity kick during a 0.5 m/s trot at 8 gait phases: the largest survived (bisection)",
+    "friction": "ground friction 0.3, trot 0.3 m/s, the cones at the floor's friction",
+    "delay": "actuation delay during a 0.5 m/s trot: the largest survived, in whole ms up to 5",
+    "payload": "a payload unknown to the controller (fraction of the robot's mass), trot 0.3 m/s, 20 s",
+    "noise": "sensor noise 1x, 2x, 5x the realistic model, trot 0.3 m/s, 15 s",
+    "blocks": "blind 10 cm blocks, new terrain seeds, trot 0.3 m/s, 15 s",
+    "rough": "rough ground +-8 cm, new terrain seeds, trot 0.3 m/s, 15 s",
+    "slope": "slopes up (terrain estimation on), trot 0.3 m/s, 20 s",
+}
+
+
+#: The checks of the quick subset (CI's): the conditions README says both robots stand. The
+#: terrains (blocks, rough ground) are measured by the full battery, not yet promised.
+QUICK_CHECKS = ("twists", "switches", "kick", "friction", "delay", "payload", "noise", "slope")
+
+
+def trials(robot: str, stack: str, quick: bool = False, checks=None, seed0: int = 7000) -> list[Trial]:
+    """The battery's trials for one robot and stack. `quick`: a short subset (CI's): fewer seeds
+    and phases, no bisection, and only QUICK_CHECKS unless `checks` names others."""
+    checks = list(checks or (QUICK_CHECKS if quick else CHECKS))
+    unknown = [c for c in checks if c not in CHECKS]
+    if unknown:
+        raise InvalidParameterError(f"unknown checks {unknown}; known checks are {list(CHECKS)}")
+    out: list[Trial] = []
+    n = 2 if quick else 12
+    for c in checks:
+        if c == "twists":
+            out += _twists(robot, stack, n, seed0)
+        elif c == "switches":
+            out += [Trial(c, robot, stack, seed0 + k, (("duration", 20.0 if quick else 60.0),)) for k in range(1 if quick else 4)]
+        elif c == "kick":
+            phases = (0.0, 0.5) if quick else tuple(k / 8 for k in range(8))
+            out += [Trial(c, robot, stack, seed0, (("phase", ph), ("bisect", not quick))) for ph in phases]
+        elif c == "friction":
+            out.append(Trial(c, robot, stack, seed0, (("mu", 0.3),)))
+        elif c == "delay":
+            out.append(Trial(c, robot, stack, seed0, (("max_ms", 2 if quick else 5),)))
+        elif c == "payload":
+            out += [Trial(c, robot, stack, seed0, (("fraction", f),)) for f in ((0.15,) if quick else (0.25, 0.5, 0.75))]
+        elif c == "noise":
+            out += [Trial(c, robot, stack, seed0 + k, (("scale", s),)) for k, s in enumerate((1.0,) if quick else (1.0, 2.0, 5.0))]
+        elif c in ("blocks", "rough"):
+            out += [Trial(c, robot, stack, seed0 + k) for k in range(1 if quick else 10)]
+        elif c == "slope":
+            out += [Trial(c, robot, stack, seed0, (("angle", a),)) for a in ((10.0,) if quick else (10.0, 15.0, 20.0))]
+    return out
+
+
+def _walk(robot, stack, seed, duration, points, *, controller=None, noise=None, terrain=None, plant=None,
+          disturbances=None, parameters=None):
+    from legato.locomotion import make_locomotion
+    from legato.sim.runner import CommandSchedule, Simulation
+
+    ctrl = controller or make_locomotion(robot, stack=stack)
+    if parameters:
+        ctrl.set_parameters(**parameters)
+    sim = Simulation(robot, ctrl, seed=seed, noise=noise, terrain=terrain, plant=plant)
+    return sim.run(duration, CommandSchedule(points), disturbances=disturbances, log=True)
+
+
+def _fell(log) -> bool:
+    s = log.summary
+    return bool(s["fell"] or s.get("failed"))
+
+
+def _switch_points(seed, duration):
+    from legato.sim.runner import CommandPoint
+
+    rng = np.random.default_rng(seed)
+    t, gait = 0.0, "trot"
+    points = [CommandPoint(t=0.0, gait=gait, walk=True, vx=float(rng.choice([0.0, 0.15, 0.25])))]
+    while True:
+        t += float(rng.uniform(3.0, 5.0))
+        if t >= duration:
+            return points
+        gait = "crawl" if gait == "trot" else "trot"
+        points.append(CommandPoint(t=round(t, 3), gait=gait, **{k: float(rng.uniform(*r)) for k, r in CRAWL_ENVELOPE.items()}))
+
+
+def _terrain_params(robot):
+    from legato.robots import load_profile
+
+    hs = float(load_profile(robot).locomotion.get("step_height", 0.1))
+    return {"step_height": round(1.3 * hs, 3), "reach_depth": round(1.3 * hs, 3)}
+
+
+def run_trial(trial: Trial) -> dict:
+    """Runs one trial; returns its record: `ok` (no fall), a `margin` where the check has one."""
+    from legato.locomotion import make_locomotion
+    from legato.sim.plant import Disturbance, PlantOptions
+    from legato.sim.runner import CommandPoint, SensorNoise
+    from legato.sim.terrain import Terrain
+
+    r, st, seed, c = trial.robot, trial.stack, trial.seed, trial.check
+    trot = [CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)]
+    rec = {"check": c, "robot": r, "stack": st, "seed": seed, "params": dict(trial.params)}
+    t0 = time.perf_counter()
+    if c == "twists":
+        cmd = {k: trial.get(k) for k in ("vx", "vy", "yaw_rate")}
+        rec["ok"] = not _fell(_walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, **cmd)]))
+    elif c == "switches":
+        rec["ok"] = not _fell(_walk(r, st, seed, trial.get("duration"), _switch_points(seed, trial.get("duration"))))
+    elif c == "kick":
+        ctrl_T = make_locomotion(r, stack=st).gait.cycle_time
+
+        def survives(dv):
+            kick = Disturbance(t=4.0 + trial.get("phase") * ctrl_T, velocity=(0.0, dv, 0.0))
+            return not _fell(_walk(r, st, seed, 8.0 + ctrl_T, [CommandPoint(t=0.0, gait="trot", walk=True, vx=0.5)],
+                                   disturbances=[kick]))
+        if trial.get("bisect"):
+            lo, hi = 0.0, 2.0
+            if survives(hi):
+                lo = hi
+            else:
+                for _ in range(6):
+                    mid = 0.5 * (lo + hi)
+                    lo, hi = (mid, hi) if survives(mid) else (lo, mid)
+            rec["margin"] = round(lo, 3)
+            rec["ok"] = lo >= 0.5
+        else:
+            rec["margin"] = 0.5
+            rec["ok"] = survives(0.5)
+    elif c == "friction":
+        mu = trial.get("mu")
+        log = _walk(r, st, seed, 12.0, trot, controller=make_locomotion(r, stack=st, friction=mu), plant=PlantOptions(friction=mu))
+        rec["ok"] = not _fell(log)
+        rec["mean_vx"] = round(log.summary["mean_velocity"]["vx"], 3)
+    elif c == "delay":
+        survived = 0
+        for ms in range(1, trial.get("max_ms") + 1):
+            fast = [CommandPoint(t=0.0, gait="trot", walk=True, vx=0.5)]
+            if _fell(_walk(r, st, seed, 10.0, fast, plant=PlantOptions(actuation_delay=ms / 1000.0))):
+                break
+            survived = ms
+        rec["margin"] = survived
+        rec["ok"] = survived >= min(3, trial.get("max_ms"))
+    elif c == "payload":
+        from legato.robots import load_robot
+
+        mass = load_robot(r)[0].total_mass
+        rec["payload_kg"] = round(trial.get("fraction") * mass, 2)
+        rec["ok"] = not _fell(_walk(r, st, seed, 20.0, trot, plant=PlantOptions(payload_kg=rec["payload_kg"])))
+    elif c == "noise":
+        base = SensorNoise.realistic()
+        noise = SensorNoise(**{f.name: getattr(base, f.name) * trial.get("scale") for f in dataclasses.fields(base)})
+        rec["ok"] = not _fell(_walk(r, st, seed, 15.0, trot, noise=noise))
+    elif c in ("blocks", "rough"):
+        params = {"height": 0.10} if c == "blocks" else {"amplitude": 0.08}
+        rec["ok"] = not _fell(_walk(r, st, seed, 15.0, trot, terrain=Terrain(c, params, seed=seed),
+                                    parameters=_terrain_params(r)))
+    elif c == "slope":
+        rec["ok"] = not _fell(_walk(r, st, seed, 20.0, trot, terrain=Terrain("slope", {"angle": trial.get("angle")}),
+                                    parameters={"terrain_estimation": True}))
+    rec["wall_s"] = round(time.perf_counter() - t0, 2)
+    return rec
+
+
+def _safe_run(trial):
+    try:
+        return run_trial(trial)
+    except Exception as exc:  # a trial's error is a result, not the battery's end
+        return {"check": trial.check, "robot": trial.robot, "stack": trial.stack, "seed": trial.seed,
+                "params": dict(trial.params), "ok": False, "error": f"{type(exc).__name__}: {exc}"}
+
+
+def run_battery(robots, stacks, quick: bool = False, workers: int | None = None, checks=None, progress=None) -> dict:
+    """Every trial for every robot and stack, in `workers` processes. Returns {"results": [...],
+    "wall_s", "workers", "quick"}; `progress(done, total, record)` after each trial."""
+    jobs = [t for r in robots for s in stacks for t in trials(r, s, quick, checks)]
+    workers = workers or mp.cpu_count()
+    t0 = time.perf_counter()
+    results = []
+    if workers == 1:
+        for t in jobs:
+            results.append(_safe_run(t))
+            if progress:
+                progress(len(results), len(jobs), results[-1])
+    else:
+        with mp.get_context("spawn").Pool(workers) as pool:
+            for rec in pool.imap_unordered(_safe_run, jobs):
+                results.append(rec)
+                if progress:
+                    progress(len(results), len(jobs), rec)
+    results.sort(key=lambda x: (x["robot"], x["stack"], list(CHECKS).index(x["check"]), json.dumps(x["params"], sort_keys=True), x["seed"]))
+    return {"results": results, "wall_s": round(time.perf_counter() - t0, 1), "workers": workers, "quick": quick}
+
+
+def _describe(recs) -> str:
+    c = recs[0]["check"]
+    falls = sum(not r["ok"] for r in recs if "margin" not in r)
+    errors = [r["error"] for r in recs if "error" in r]
+    if errors:
+        return f"error: {errors[0]}"
+    if c == "kick":
+        m = [r["margin"] for r in recs]
+        worst = min(m)
+        return (f"worst phase {worst:.2f} m/s (phases: {', '.join(f'{x:.2f}' for x in m)})" if recs[0]["params"].get("bisect")
+                else f"{sum(r['ok'] for r in recs)} of {len(recs)} survive 0.5 m/s")
+    if c == "delay":
+        return f"walks at {recs[0]['margin']} ms" + (" (none)" if recs[0]["margin"] == 0 else "")
+    if c == "friction":
+        r = recs[0]
+        return f"{'walks' if r['ok'] else 'falls'} (mean vx {r['mean_vx']:.2f} m/s)"
+    if c in ("payload", "noise", "slope"):
+        key = {"payload": "fraction", "noise": "scale", "slope": "angle"}[c]
+        unit = {"payload": " of the mass", "noise": "x", "slope": " deg"}[c]
+        return ", ".join(f"{r['params'][key]:g}{unit}: {'ok' if r['ok'] else 'FALLS'}" for r in recs)
+    return f"{falls} of {len(recs)} fall"
+
+
+def results_markdown(report: dict) -> str:
+    """One table: a row per check, a column per robot and stack."""
+    res = report["results"]
+    cols = sorted({(r["robot"], r["stack"]) for r in res})
+    lines = ["| check | what | " + " | ".join(f"{r} {s}" for r, s in cols) + " |",
+             "|---|---|" + "---|" * len(cols)]
+    for c, what in CHECKS.items():
+        cells = []
+        for rb, st in cols:
+            recs = [r for r in res if r["check"] == c and r["robot"] == rb and r["stack"] == st]
+            cells.append(_describe(recs) if recs else "")
+        if any(cells):
+            lines.append(f"| {c} | {what} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def plot_margins(report: dict, path: Path) -> None:
+    """The kick margins per gait phase, a line per robot and stack."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    cols = sorted({(r["robot"], r["stack"]) for r in report["results"]})
+    for rb, st in cols:
+        recs = [r for r in report["results"] if r["check"] == "kick" and r["robot"] == rb and r["stack"] == st]
+        if recs:
+            ax.plot([r["params"]["phase"] for r in recs], [r["margin"] for r in recs], "o-", label=f"{rb} {st}")
+    ax.set_xlabel("gait phase of the kick")
+    ax.set_ylabel("largest survived kick [m/s]")
+    ax.set_title("lateral velocity kick during a 0.5 m/s trot")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,43 @@
+"""`legato robustness` (issue 10): CI runs the quick subset and asserts that no trial falls; the
+full battery's figures are in README's Robustness section."""
+import json
+
+import pytest
+
+from legato import errors
+from legato.eval.robustness import CHECKS, QUICK_CHECKS, results_markdown, run_battery, trials
+
+
+def test_quick_battery_does_not_fall_on_either_robot():
+    report = run_battery(["hyq", "anymal_c"], ["S1"], quick=True, workers=2)
+    bad = [r for r in report["results"] if not r["ok"]]
+    assert not bad, bad
+    assert {r["check"] for r in report["results"]} == set(QUICK_CHECKS)
+    table = results_markdown(report)
+    assert "| kick |" in table and "hyq S1" in table and "anymal_c S1" in table
+    friction = [r for r in report["results"] if r["check"] == "friction"]
+    assert all(r["mean_vx"] > 0.15 for r in friction)  # walks, not only stands
+
+
+def test_trials_are_reproducible_and_checked():
+    a, b = trials("hyq", "S1"), trials("hyq", "S1")
+    assert a == b
+    assert len([t for t in a if t.check == "kick"]) == 8  # the full battery bisects at 8 phases
+    assert {t.check for t in a} == set(CHECKS)
+    assert {t.check for t in trials("hyq", "S1", quick=True, checks=["blocks"])} == {"blocks"}
+    with pytest.raises(errors.InvalidParameterError, match=r"unknown checks \['kicks'\]"):
+        trials("hyq", "S1", checks=["kicks"])
+
+
+def test_cli(tmp_path, capsys):
+    from legato.cli import main
+
+    out = tmp_path / "rb"
+    rc = main(["robustness", "--robot", "hyq", "--checks", "friction,twists", "--quick", "--workers", "1",
+               "--out", str(out)])
+    assert rc == 0
+    report = json.loads((out / "results.json").read_text())
+    assert {r["check"] for r in report["results"]} == {"friction", "twists"}
+    assert "| friction |" in (out / "results.md").read_text()
+    assert main(["robustness", "--robot", "spot"]) == 2
+    assert "unknown robots ['spot']" in capsys.readouterr().err
