@@ -8,29 +8,16 @@ import pytest
 
 import legato
 from legato import errors
+from legato.eval.robustness import switch_commands
 from legato.robots import load_profile
 from legato.sim.runner import CommandPoint, CommandSchedule, Simulation
-
-
-def random_switches(seed, duration):
-    """trot <-> crawl every 3-5 s, each switch with a new command inside the crawl's envelope."""
-    rng = np.random.default_rng(seed)
-    t, gait = 0.0, "trot"
-    points = [CommandPoint(t=0.0, gait=gait, walk=True, vx=float(rng.choice([0.0, 0.15, 0.25])))]
-    while True:
-        t += float(rng.uniform(3.0, 5.0))
-        if t >= duration:
-            return points
-        gait = "crawl" if gait == "trot" else "trot"
-        points.append(CommandPoint(t=round(t, 3), gait=gait, vx=float(rng.uniform(-0.1, 0.3)),
-                                   vy=float(rng.uniform(-0.08, 0.08)), yaw_rate=float(rng.uniform(-0.15, 0.15))))
 
 
 @pytest.mark.parametrize("stack", ["S1", "S3"])
 @pytest.mark.parametrize("robot", ["hyq", "anymal_c"])
 def test_60_s_of_random_gait_switches_do_not_fall(robot, stack):
     seed = 1000 + 10 * ("anymal" in robot) + (stack == "S3")
-    points = random_switches(seed, 60.0)
+    points = switch_commands(seed, 60.0)  # the battery's generator; seeds it does not use
     assert len(points) >= 12
     log = Simulation(robot, stack=stack, seed=seed).run(60.0, CommandSchedule(points))
     s = log.summary

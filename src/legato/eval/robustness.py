@@ -19,7 +19,7 @@ import numpy as np
 
 from legato.errors import InvalidParameterError
 
-__all__ = ["Trial", "CHECKS", "QUICK_CHECKS", "trials", "run_trial", "run_battery", "results_markdown"]
+__all__ = ["Trial", "CHECKS", "QUICK_CHECKS", "switch_commands", "trials", "run_trial", "run_battery", "results_markdown"]
 
 #: The trot's envelope the random-twist check draws from (README, Robustness).
 TWIST_ENVELOPE = {"vx": (-0.3, 0.6), "vy": (-0.3, 0.3), "yaw_rate": (-0.5, 0.5)}
@@ -119,7 +119,8 @@ def _fell(log) -> bool:
     return bool(s["fell"] or s.get("failed"))
 
 
-def _switch_points(seed, duration):
+def switch_commands(seed: int, duration: float) -> list:
+    """trot <-> crawl every 3-5 s, each switch with a random command inside the crawl's envelope."""
     from legato.sim.runner import CommandPoint
 
     rng = np.random.default_rng(seed)
@@ -155,7 +156,7 @@ def run_trial(trial: Trial) -> dict:
         cmd = {k: trial.get(k) for k in ("vx", "vy", "yaw_rate")}
         rec["ok"] = not _fell(_walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, **cmd)]))
     elif c == "switches":
-        rec["ok"] = not _fell(_walk(r, st, seed, trial.get("duration"), _switch_points(seed, trial.get("duration"))))
+        rec["ok"] = not _fell(_walk(r, st, seed, trial.get("duration"), switch_commands(seed, trial.get("duration"))))
     elif c == "kick":
         ctrl_T = make_locomotion(r, stack=st).gait.cycle_time
 
