@@ -130,6 +130,17 @@ def test_terrain_geometry():
     m = spec.compile()
     rise = _ray_height(m, 3.0, 0.0) - _ray_height(m, 2.0, 0.0)
     assert math.degrees(math.atan(rise)) == pytest.approx(15.0, abs=0.2)
+    spec = mujoco.MjSpec()  # downhill: a raised start pad, then a ramp down to the floor
+    down = Terrain("slope", {"angle": -15.0, "length": 4.0, "start": 1.0})
+    down.add_to(spec)
+    m = spec.compile()
+    assert down.start_height() == pytest.approx(4.0 * math.sin(math.radians(15.0)))
+    assert _ray_height(m, 0.0, 0.0) == pytest.approx(down.start_height(), abs=1e-6)
+    drop = _ray_height(m, 2.0, 0.0) - _ray_height(m, 3.0, 0.0)
+    assert math.degrees(math.atan(drop)) == pytest.approx(15.0, abs=0.2)
+    bottom = 1.0 + 4.0 * math.cos(math.radians(15.0))  # the ramp meets the floor's level there
+    assert _ray_height(m, bottom - 0.1, 0.0) == pytest.approx(0.1 * math.tan(math.radians(15.0)), abs=2e-3)
+    assert Terrain("slope", {"angle": 15.0}).start_height() == 0.0
     spec = mujoco.MjSpec()
     Terrain("steps", {"height": 0.07, "run": 0.4, "count": 3, "start": 1.0}).add_to(spec)
     m = spec.compile()

@@ -172,7 +172,7 @@ class Plant:
         d.qpos[2] = 0.0
         mujoco.mj_kinematics(m, d)
         lowest = min(d.site_xpos[s][2] - m.geom_size[g][0] for s, g in zip(self.sim.foot_sites, self.sim.foot_geoms, strict=True))
-        d.qpos[2] = -lowest + (0.001 if lying else 0.15)
+        d.qpos[2] = self.terrain.start_height() - lowest + (0.001 if lying else 0.15)
         mujoco.mj_forward(m, d)
         # Lying: the trunk or the legs may reach lower than the feet; lift until nothing penetrates.
         for _ in range(20):

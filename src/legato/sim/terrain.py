@@ -6,7 +6,8 @@ features ahead in +x, where the scenarios walk. The controller is blind: nothing
     flat                          the floor plane only
     rough    amplitude, cell      a heightfield, smooth random heights within +-amplitude (5 cm)
     blocks   height, density      "ruins and cobble-stones": blocks up to `height` (10 cm) and tilted stones
-    slope    angle                a ramp up at `angle` degrees (up to 20), then a plateau
+    slope    angle                a ramp up at `angle` degrees, then a plateau; a negative angle is a
+                                  ramp down from a raised start pad to the floor
     steps    height, run, count   a staircase up, then down
 """
 from __future__ import annotations
@@ -141,14 +142,24 @@ class Terrain:
                 self._geom(spec, name=f"stone_{i}", type=mujoco.mjtGeom.mjGEOM_BOX, size=[sx, sy, hc / 2],
                            pos=[x, y, 0.25 * hc], quat=q)
 
+    def start_height(self) -> float:
+        """The height [m] of the ground where the robot starts (the origin): 0 but downhill."""
+        if self.kind == "slope" and self.params["angle"] < 0:
+            return -self.params["length"] * math.sin(math.radians(self.params["angle"]))
+        return 0.0
+
     def _add_slope(self, spec) -> None:
         p = self.params
         a = math.radians(p["angle"])
         L, W = p["length"], p["width"]
         thick = 0.2
-        # A tilted slab whose top surface starts at (start, 0, 0) and rises along +x.
+        z0 = self.start_height()
+        if z0 > 0:  # downhill: the start pad, raised to the ramp's top, 3 m behind its start
+            self._geom(spec, name="start_pad", type=mujoco.mjtGeom.mjGEOM_BOX, size=[(p["start"] + 3.0) / 2, W / 2, z0 / 2],
+                       pos=[(p["start"] - 3.0) / 2, 0.0, z0 / 2])
+        # A tilted slab whose top surface starts at (start, 0, z0) and rises (falls) along +x.
         cx = p["start"] + 0.5 * L * math.cos(a) + 0.5 * thick * math.sin(a)
-        cz = 0.5 * L * math.sin(a) - 0.5 * thick * math.cos(a)
+        cz = z0 + 0.5 * L * math.sin(a) - 0.5 * thick * math.cos(a)
         quat = [math.cos(-a / 2), 0.0, math.sin(-a / 2), 0.0]
         self._geom(spec, name="slope", type=mujoco.mjtGeom.mjGEOM_BOX, size=[L / 2, W / 2, thick / 2],
                    pos=[cx, 0.0, cz], quat=quat)
