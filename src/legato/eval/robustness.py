@@ -53,6 +53,7 @@ def _twists(robot, stack, n, seed0):
 #: Each check: (what it runs, the trials for a robot, a stack and quick or full).
 CHECKS = {
     "twists": "random twists inside the trot's envelope, 8 s each",
+    "posture": "roll and pitch offsets +-0.1 rad with the height 5 cm low, while trotting with a twist, 12 s",
     "switches": "trot <-> crawl switches every 3-5 s with random commands inside the crawl's envelope",
     "kick": "lateral velocity kick during a 0.5 m/s trot at 8 gait phases: the largest survived (bisection)",
     "friction": "ground friction 0.3, trot 0.3 m/s, the cones at the floor's friction",
@@ -62,12 +63,13 @@ CHECKS = {
     "blocks": "blind 10 cm blocks, new terrain seeds, trot 0.3 m/s, 15 s",
     "rough": "rough ground +-8 cm, new terrain seeds, trot 0.3 m/s, 15 s",
     "slope": "slopes up (terrain estimation on), trot 0.3 m/s, 20 s",
+    "downhill": "slopes down from a raised start pad (terrain estimation on), trot 0.3 m/s, 20 s",
 }
 
 
 #: The checks of the quick subset (CI's): the conditions README says both robots stand. The
 #: terrains (blocks, rough ground) are measured by the full battery, not yet promised.
-QUICK_CHECKS = ("twists", "switches", "kick", "friction", "delay", "payload", "noise", "slope")
+QUICK_CHECKS = ("twists", "posture", "switches", "kick", "friction", "delay", "payload", "noise", "slope", "downhill")
 
 
 def trials(robot: str, stack: str, quick: bool = False, checks=None, seed0: int = 7000) -> list[Trial]:
@@ -82,6 +84,12 @@ def trials(robot: str, stack: str, quick: bool = False, checks=None, seed0: int 
     for c in checks:
         if c == "twists":
             out += _twists(robot, stack, n, seed0)
+        elif c == "posture":
+            combos = [(r, p, tw) for r in (-0.1, 0.1) for p in (-0.1, 0.1) for tw in ((0.3, 0.0, 0.2), (0.0, 0.2, -0.3))]
+            rng = np.random.default_rng(seed0)
+            picks = [combos[i] for i in rng.choice(len(combos), 1 if quick else 4, replace=False)]
+            out += [Trial(c, robot, stack, seed0 + k, (("roll", r), ("pitch", p), ("vx", tw[0]), ("vy", tw[1]),
+                                                        ("yaw_rate", tw[2]))) for k, (r, p, tw) in enumerate(picks)]
         elif c == "switches":
             out += [Trial(c, robot, stack, seed0 + k, (("duration", 20.0 if quick else 60.0),)) for k in range(1 if quick else 4)]
         elif c == "kick":
@@ -99,6 +107,8 @@ def trials(robot: str, stack: str, quick: bool = False, checks=None, seed0: int 
             out += [Trial(c, robot, stack, seed0 + k) for k in range(1 if quick else 10)]
         elif c == "slope":
             out += [Trial(c, robot, stack, seed0, (("angle", a),)) for a in ((10.0,) if quick else (10.0, 15.0, 20.0))]
+        elif c == "downhill":
+            out += [Trial(c, robot, stack, seed0, (("angle", a),)) for a in ((-10.0,) if quick else (-10.0, -15.0, -20.0))]
     return out
 
 
@@ -155,6 +165,10 @@ def run_trial(trial: Trial) -> dict:
     if c == "twists":
         cmd = {k: trial.get(k) for k in ("vx", "vy", "yaw_rate")}
         rec["ok"] = not _fell(_walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, **cmd)]))
+    elif c == "posture":
+        h = make_locomotion(r, stack=st).parameters.nominal_height - 0.05
+        cmd = {k: trial.get(k) for k in ("roll", "pitch", "vx", "vy", "yaw_rate")}
+        rec["ok"] = not _fell(_walk(r, st, seed, 12.0, [CommandPoint(t=0.0, gait="trot", walk=True, height=h, **cmd)]))
     elif c == "switches":
         rec["ok"] = not _fell(_walk(r, st, seed, trial.get("duration"), switch_commands(seed, trial.get("duration"))))
     elif c == "kick":
@@ -205,7 +219,7 @@ def run_trial(trial: Trial) -> dict:
         params = {"height": 0.10} if c == "blocks" else {"amplitude": 0.08}
         rec["ok"] = not _fell(_walk(r, st, seed, 15.0, trot, terrain=Terrain(c, params, seed=seed),
                                     parameters=_terrain_params(r)))
-    elif c == "slope":
+    elif c in ("slope", "downhill"):
         rec["ok"] = not _fell(_walk(r, st, seed, 20.0, trot, terrain=Terrain("slope", {"angle": trial.get("angle")}),
                                     parameters={"terrain_estimation": True}))
     rec["wall_s"] = round(time.perf_counter() - t0, 2)
@@ -258,9 +272,9 @@ def _describe(recs) -> str:
     if c == "friction":
         r = recs[0]
         return f"{'walks' if r['ok'] else 'falls'} (mean vx {r['mean_vx']:.2f} m/s)"
-    if c in ("payload", "noise", "slope"):
-        key = {"payload": "fraction", "noise": "scale", "slope": "angle"}[c]
-        unit = {"payload": " of the mass", "noise": "x", "slope": " deg"}[c]
+    if c in ("payload", "noise", "slope", "downhill"):
+        key = {"payload": "fraction", "noise": "scale", "slope": "angle", "downhill": "angle"}[c]
+        unit = {"payload": " of the mass", "noise": "x", "slope": " deg", "downhill": " deg"}[c]
         return ", ".join(f"{r['params'][key]:g}{unit}: {'ok' if r['ok'] else 'FALLS'}" for r in recs)
     return f"{falls} of {len(recs)} fall"
 
