@@ -64,6 +64,7 @@ CHECKS = {
     "rough": "rough ground +-8 cm, new terrain seeds, trot 0.3 m/s, 15 s",
     "slope": "slopes up (terrain estimation on), trot 0.3 m/s, 20 s",
     "downhill": "slopes down from a raised start pad (terrain estimation on), trot 0.3 m/s, 20 s",
+    "steps": "a staircase of 4 steps up and down, blind (terrain estimation on), trot 0.3 m/s, 20 s",
 }
 
 
@@ -109,6 +110,8 @@ def trials(robot: str, stack: str, quick: bool = False, checks=None, seed0: int 
             out += [Trial(c, robot, stack, seed0, (("angle", a),)) for a in ((10.0,) if quick else (10.0, 15.0, 20.0))]
         elif c == "downhill":
             out += [Trial(c, robot, stack, seed0, (("angle", a),)) for a in ((-10.0,) if quick else (-10.0, -15.0, -20.0))]
+        elif c == "steps":
+            out += [Trial(c, robot, stack, seed0, (("height", h),)) for h in ((0.05,) if quick else (0.05, 0.08, 0.10))]
     return out
 
 
@@ -219,6 +222,9 @@ def run_trial(trial: Trial) -> dict:
         params = {"height": 0.10} if c == "blocks" else {"amplitude": 0.08}
         rec["ok"] = not _fell(_walk(r, st, seed, 15.0, trot, terrain=Terrain(c, params, seed=seed),
                                     parameters=_terrain_params(r)))
+    elif c == "steps":
+        rec["ok"] = not _fell(_walk(r, st, seed, 20.0, trot, terrain=Terrain("steps", {"height": trial.get("height")}),
+                                    parameters={**_terrain_params(r), "terrain_estimation": True}))
     elif c in ("slope", "downhill"):
         rec["ok"] = not _fell(_walk(r, st, seed, 20.0, trot, terrain=Terrain("slope", {"angle": trial.get("angle")}),
                                     parameters={"terrain_estimation": True}))
@@ -272,9 +278,9 @@ def _describe(recs) -> str:
     if c == "friction":
         r = recs[0]
         return f"{'walks' if r['ok'] else 'falls'} (mean vx {r['mean_vx']:.2f} m/s)"
-    if c in ("payload", "noise", "slope", "downhill"):
-        key = {"payload": "fraction", "noise": "scale", "slope": "angle", "downhill": "angle"}[c]
-        unit = {"payload": " of the mass", "noise": "x", "slope": " deg", "downhill": " deg"}[c]
+    if c in ("payload", "noise", "slope", "downhill", "steps"):
+        key = {"payload": "fraction", "noise": "scale", "slope": "angle", "downhill": "angle", "steps": "height"}[c]
+        unit = {"payload": " of the mass", "noise": "x", "slope": " deg", "downhill": " deg", "steps": " m"}[c]
         return ", ".join(f"{r['params'][key]:g}{unit}: {'ok' if r['ok'] else 'FALLS'}" for r in recs)
     return f"{falls} of {len(recs)} fall"
 
