@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 
+#include "legato/core/math.hpp"
+
 namespace legato {
 
 namespace {
@@ -49,9 +51,9 @@ void Clik::touchdown(const RobotModel& model, int leg, const LegStateMachines& l
   // rotation error into the landing leg as a sideways lag, and ANYmal's turning trot fell.
   Eigen::Vector2d mean_p = Eigen::Vector2d::Zero(), mean_e = Eigen::Vector2d::Zero();
   int n_stance = 0;
+  const Eigen::Matrix3d& R = model.rotation_base_to_world();
   if (carry_lag) {
     model.reference_kinematics(q_ref_, ref_feet_base_, ref_leg_jac_);
-    const Eigen::Matrix3d& R = model.rotation_base_to_world();
     for (int i = 0; i < legs.size(); ++i) {
       if (i == leg || legs[i].phase != LegPhase::Stance) continue;
       mean_p += model.foot_position_world(i).head<2>();
@@ -64,7 +66,6 @@ void Clik::touchdown(const RobotModel& model, int leg, const LegStateMachines& l
   mean_p /= n_stance;
   mean_e /= n_stance;
   double cross = 0.0, spread = 0.0;
-  const Eigen::Matrix3d& R = model.rotation_base_to_world();
   for (int i = 0; i < legs.size(); ++i) {
     if (i == leg || legs[i].phase != LegPhase::Stance) continue;
     const Eigen::Vector2d d = model.foot_position_world(i).head<2>() - mean_p;
@@ -75,8 +76,7 @@ void Clik::touchdown(const RobotModel& model, int leg, const LegStateMachines& l
   const double yaw_lag = n_stance >= 2 && spread > 1e-6 ? cross / spread : 0.0;
   const Eigen::Vector2d r = model.foot_position_world(leg).head<2>() - mean_p;
   Eigen::Vector3d lag(mean_e.x() - yaw_lag * r.y(), mean_e.y() + yaw_lag * r.x(), 0.0);
-  const double norm = lag.norm();
-  if (norm > max_lag) lag *= max_lag / norm;
+  clamp_norm(lag, max_lag);
   const Eigen::Vector3d dq = damped_leg_solve(model.leg_jacobian(leg), lag);
   const auto& joints = model.leg_joints(leg);
   for (int k = 0; k < 3; ++k) q_ref_(joints[k]) += dq(k);

@@ -345,7 +345,7 @@ void LocomotionController::plan_swings() {
   sp.step_height = command_.step_height >= 0.0 ? command_.step_height : params_.step_height;
   sp.reach_depth = params_.reach_depth;
   sp.heading_rate_filter_time = params_.heading_rate_filter_time;
-  sp.terrain_roll_pitch = params_.terrain_rpy.head<2>() + terrain_estimator_.roll_pitch();
+  sp.terrain_roll_pitch = terrain_roll_pitch();
   // Raibert's heuristic on the odometry: step ahead of the base by how much faster it moves
   // than commanded, so that a push is caught by the next footholds. Only the error's change is
   // fed back (minus its mean over foothold_feedback_time): a lasting lag (uphill, a slow trot)
@@ -355,8 +355,7 @@ void LocomotionController::plan_swings() {
   low_pass(velocity_error_mean_, error, params_.dt, params_.foothold_feedback_time);
   if (params_.foothold_feedback_gain > 0.0) {
     Eigen::Vector2d fb = params_.foothold_feedback_gain * (error - velocity_error_mean_);
-    const double norm = fb.norm();
-    if (norm > params_.foothold_feedback_max) fb *= params_.foothold_feedback_max / norm;
+    clamp_norm(fb, params_.foothold_feedback_max);
     sp.foothold_feedback = fb;
   }
   swing_.plan(*model_, legs_, shaper_.twist(), scheduler_.gait().swing_frequency(), params_.dt, sp,
@@ -366,7 +365,7 @@ void LocomotionController::plan_swings() {
 void LocomotionController::set_task_references() {
   // The friction cones (Eq. 10) about the terrain's normal: the estimated (or given) roll and
   // pitch of the terrain, in H. On a slope a cone about the vertical lets the feet slip uphill.
-  const Eigen::Vector2d terrain_rp = params_.terrain_rpy.head<2>() + terrain_estimator_.roll_pitch();
+  const Eigen::Vector2d terrain_rp = terrain_roll_pitch();
   const Eigen::Vector3d normal =
       model_->rotation_horizontal_to_world() * rotation_from_rpy(terrain_rp.x(), terrain_rp.y(), 0.0).col(2);
   // Phase-scheduled postural gains (Sec. 5); swing legs as joint impedances (Appendix A).

@@ -164,6 +164,11 @@ class LocomotionController : private LegTransitionHandler {
   void blend_posture();           // standing up or down
   void locomote();                // Standing and Walking: commands, gait, swings, CLIK
   void step_gait();               // Sec. 3.1: scheduler and leg state machines (Fig. 5)
+  /// The terrain's roll and pitch in H: the given (terrain_rpy) plus the estimate (Sec. 4.6),
+  /// for the swing frame and the friction cones' normal.
+  Eigen::Vector2d terrain_roll_pitch() const {
+    return params_.terrain_rpy.head<2>() + terrain_estimator_.roll_pitch();
+  }
   void plan_swings();             // Sec. 3.2, 3.3: Eq. 19-29
   void set_task_references();     // Sec. 4, 5: gains, contacts and loading, orientation
   void apply_torques();           // Sec. 2: the WBC's torques, within the effort limits

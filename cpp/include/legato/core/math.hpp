@@ -18,6 +18,13 @@ inline double smoothstep(double s) {
   return s * s * (3.0 - 2.0 * s);
 }
 
+/// v scaled down, direction kept, to a norm of at most max_norm (>= 0).
+template <typename V>
+inline void clamp_norm(V& v, double max_norm) {
+  const double norm = v.norm();
+  if (norm > max_norm) v *= max_norm / norm;
+}
+
 /// The rotation of ZYX angles [rad], R = Rz(yaw) Ry(pitch) Rx(roll): the URDF's and the paper's
 /// convention (Sec. 2.4.1). The composition is written once for each representation the core
 /// uses, the matrix (the swing frame, Eq. 27) and the quaternion (the orientation task's
