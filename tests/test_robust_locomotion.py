@@ -184,7 +184,7 @@ def test_friction_cones_follow_the_terrain_normal():
 
 @pytest.mark.parametrize("robot", ["hyq", "anymal_c"])
 def test_a_slippery_floor_walks_with_the_controllers_friction_set_to_it(robot):
-    """mu 0.3 under the feet, 0.3 m/s: with the cones at the profile's 0.8, ANYmal falls
+    """mu 0.3 under the feet, 0.3 m/s: with the cones at the profile's 0.8, both robots fall
     (measured); told the floor's friction, both robots walk at over half the command."""
     from legato.sim.plant import PlantOptions
 
