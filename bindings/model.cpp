@@ -23,6 +23,11 @@ void bind_model(nb::module_& m) {
       .def_prop_ro("joint_position_upper", &RobotModel::joint_position_upper, nb::rv_policy::copy)
       .def_prop_ro("joint_torque_limit", &RobotModel::joint_torque_limit, nb::rv_policy::copy)
       .def_prop_ro("joint_velocity_limit", &RobotModel::joint_velocity_limit, nb::rv_policy::copy)
+      .def_prop_rw("armature", [](const RobotModel& r) -> Vector { return r.armature(); },
+                   [](RobotModel& r, const RefV& a) { r.set_armature(a); },
+                   "Rotor inertia at each joint [kg m^2], added to M's diagonal")
+      .def("set_joint_torque_limit", &RobotModel::set_joint_torque_limit, "limit"_a,
+           "Replaces the URDF's effort limits [N m]")
       .def("update", &RobotModel::update, "quat_base_to_world"_a, "omega_base_local"_a,
            "q_joints"_a, "v_joints"_a)
       .def_prop_ro("q", &RobotModel::q, nb::rv_policy::copy)

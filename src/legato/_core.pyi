@@ -94,6 +94,16 @@ class RobotModel:
     @property
     def joint_velocity_limit(self) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]: ...
 
+    @property
+    def armature(self) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]:
+        """Rotor inertia at each joint [kg m^2], added to M's diagonal"""
+
+    @armature.setter
+    def armature(self, arg: numpy.typing.ArrayLike, /) -> None: ...
+
+    def set_joint_torque_limit(self, limit: numpy.typing.ArrayLike) -> None:
+        """Replaces the URDF's effort limits [N m]"""
+
     def update(self, quat_base_to_world: numpy.typing.ArrayLike, omega_base_local: numpy.typing.ArrayLike, q_joints: numpy.typing.ArrayLike, v_joints: numpy.typing.ArrayLike) -> None: ...
 
     @property
@@ -1001,6 +1011,24 @@ class LocomotionParameters:
 
     @contact_confirm_time.setter
     def contact_confirm_time(self, arg: float, /) -> None: ...
+
+    @property
+    def min_normal_force(self) -> float: ...
+
+    @min_normal_force.setter
+    def min_normal_force(self, arg: float, /) -> None: ...
+
+    @property
+    def idle_damping(self) -> bool: ...
+
+    @idle_damping.setter
+    def idle_damping(self, arg: bool, /) -> None: ...
+
+    @property
+    def max_normal_force(self) -> float: ...
+
+    @max_normal_force.setter
+    def max_normal_force(self, arg: float, /) -> None: ...
 
     @property
     def step_height(self) -> float: ...

@@ -86,7 +86,18 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
                                 std::to_string(weight) + " N): no foot could read a contact, got " +
                                 std::to_string(params_.contact_threshold));
   }
-  for (int i = 0; i < nf_; ++i) contacts_->set_friction(i, friction);
+  if (!(params_.min_normal_force * nf_ < weight)) {
+    throw InvalidParameterError("LocomotionParameters.min_normal_force x " + std::to_string(nf_) +
+                                " feet must be below the robot's weight (" + std::to_string(weight) +
+                                " N): the QP would push the robot up, got " +
+                                std::to_string(params_.min_normal_force) + " N");
+  }
+  const double fmax = params_.max_normal_force;
+  for (int i = 0; i < nf_; ++i) {
+    contacts_->set_friction(i, friction);
+    contacts_->set_force_bounds(i, Eigen::Vector3d(-fmax, -fmax, params_.min_normal_force),
+                                Eigen::Vector3d::Constant(fmax));
+  }
   apply_task_parameters();
   Stack s = tasks_.stack(stack_kind_, s1_weights);
   if (params_.torque_limits) {
@@ -203,7 +214,7 @@ const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4
     case LocomotionMode::Passive:
       clik_.hold(q_);
       yaw_initialized_ = false;
-      if (mode_ == LocomotionMode::Idle) {
+      if (mode_ == LocomotionMode::Idle && !params_.idle_damping) {
         tau_.setZero();
       } else {
         safe_torques();

@@ -52,6 +52,7 @@ void LocomotionParameters::validate(int n, int n_feet) const {
       {safety_upright_tilt, "LocomotionParameters.safety_upright_tilt"},
       {safety_still_speed, "LocomotionParameters.safety_still_speed"},
       {damping_kd, "LocomotionParameters.damping_kd"},
+      {max_normal_force, "LocomotionParameters.max_normal_force"},
   };
   for (const auto& p : strictly_positive) detail::check_positive(p.value, p.name);
   for (int k = 0; k < 3; ++k) detail::check_positive(swing_kd(k), "LocomotionParameters.swing_kd");
@@ -59,6 +60,12 @@ void LocomotionParameters::validate(int n, int n_feet) const {
   detail::check_non_negative(reach_depth, "LocomotionParameters.reach_depth", "m");
   detail::check_non_negative(touchdown_timeout_phase, "LocomotionParameters.touchdown_timeout_phase");
   detail::check_non_negative(load_time, "LocomotionParameters.load_time", "s");
+  detail::check_non_negative(min_normal_force, "LocomotionParameters.min_normal_force", "N");
+  if (!(min_normal_force < max_normal_force)) {
+    throw InvalidParameterError("LocomotionParameters.min_normal_force must be below max_normal_force (" +
+                                std::to_string(max_normal_force) + " N), got " +
+                                std::to_string(min_normal_force));
+  }
   detail::check_non_negative(foothold_feedback_gain, "LocomotionParameters.foothold_feedback_gain", "s");
   detail::check_non_negative(foothold_feedback_max, "LocomotionParameters.foothold_feedback_max", "m");
   detail::check_positive(foothold_feedback_time, "LocomotionParameters.foothold_feedback_time");

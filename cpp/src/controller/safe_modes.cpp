@@ -62,7 +62,7 @@ void LocomotionController::supervise() {
 }
 
 void LocomotionController::safe_torques() {
-  if (mode_ == LocomotionMode::Passive) {
+  if (mode_ == LocomotionMode::Passive) {  // (Idle with idle_damping uses Damping's torques)
     tau_.setZero();
     return;
   }

@@ -33,6 +33,7 @@ struct RobotModel::Impl {
   std::vector<std::string> joint_names;
   std::vector<std::string> foot_names;
   Vector lower, upper, effort, velocity;
+  Vector joint_armature;
   Vector a_zero;
   double mass = 0.0;
 };
@@ -90,6 +91,7 @@ static void build_checks(const pinocchio::Model& model, const std::vector<std::s
   impl.upper = model.upperPositionLimit.tail(n);
   impl.effort = model.effortLimit.tail(n);
   impl.velocity = model.velocityLimit.tail(n);
+  impl.joint_armature = model.armature.tail(n);
   impl.a_zero = Vector::Zero(model.nv);
   double mass = 0.0;
   for (const auto& inertia : model.inertias) mass += inertia.mass();
@@ -158,6 +160,26 @@ double RobotModel::gravity() const { return impl_->model.gravity.linear().norm()
 const Vector& RobotModel::joint_position_lower() const { return impl_->lower; }
 const Vector& RobotModel::joint_position_upper() const { return impl_->upper; }
 const Vector& RobotModel::joint_torque_limit() const { return impl_->effort; }
+
+void RobotModel::set_armature(const Eigen::Ref<const Vector>& armature) {
+  detail::check_vector(armature, n_joints(), "RobotModel.armature");
+  if ((armature.array() < 0.0).any()) {
+    throw InvalidParameterError("RobotModel.armature must be >= 0 [kg m^2], got a negative entry");
+  }
+  impl_->model.armature.tail(n_joints()) = armature;
+  impl_->joint_armature = armature;
+  updated_ = false;  // M changes: the next update() recomputes it
+}
+
+const Vector& RobotModel::armature() const { return impl_->joint_armature; }
+
+void RobotModel::set_joint_torque_limit(const Eigen::Ref<const Vector>& limit) {
+  detail::check_vector(limit, n_joints(), "RobotModel.joint_torque_limit");
+  if (!(limit.array() > 0.0).all()) {
+    throw InvalidParameterError("RobotModel.joint_torque_limit must be > 0 [N m] for every joint");
+  }
+  impl_->effort = limit;
+}
 const Vector& RobotModel::joint_velocity_limit() const { return impl_->velocity; }
 
 int RobotModel::joint_index(const std::string& name) const {

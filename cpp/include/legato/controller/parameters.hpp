@@ -25,6 +25,11 @@ struct LocomotionParameters {
   /// touch-down delays the gait by at most this much of a swing, never forever.
   double touchdown_timeout_phase = 1.0;
   double load_time = 0.03;           ///< normal force limit ramp after touch-down [s] (Sec. 4.2)
+  /// Normal force bounds of a stance foot [N] (Eq. 10's f_min, f_max). min x feet must stay
+  /// below the weight: a 2.5 kg robot cannot press four feet with 20 N each (a generated profile
+  /// sets them as fractions of the weight: 0.04 and 2).
+  double min_normal_force = 20.0;
+  double max_normal_force = 1000.0;  ///< [N], and the tangential bounds' magnitude
   double stand_up_time = 2.0;        ///< [s]
   double stand_down_time = 2.0;      ///< [s]
   double nominal_height = 0.55;      ///< default base height command [m]
@@ -86,7 +91,7 @@ struct LocomotionParameters {
   /// odometry (estimation/base_velocity.hpp) in H, at most foothold_feedback_max [m] from the
   /// commanded one; re-planned every tick, so a pushed robot steps where it is going. 0: the paper.
   double foothold_feedback_gain = 0.05;
-  double foothold_feedback_max = 0.15;
+  double foothold_feedback_max = 0.15;  ///< [m], the feedback's largest foothold offset
   /// The feedback acts on the velocity error minus its low-passed mean, of this time constant [s].
   double foothold_feedback_time = 1.0;
   double velocity_filter_time = 0.02;  ///< the odometry's low-pass time constant [s]
@@ -124,6 +129,10 @@ struct LocomotionParameters {
   double safety_sensor_fault_time = 0.02;   ///< readings replaced (non-finite, absurd) this long [s]
   double safety_stale_time = 0.1;           ///< readings unchanged bit for bit this long [s]
   double damping_kd = 5.0;                  ///< Damping's joint damping [N m s/rad]: tau = -Kd dq
+  /// Idle (before stand_up()) applies Damping's torques instead of none, as motor drivers
+  /// that hold a lying robot: a light robot's legs otherwise splay flat under its weight before
+  /// it is stood up (Solo-12). Off: the paper's robots start unpowered.
+  bool idle_damping = false;
   double damping_torque_fraction = 0.3;     ///< Damping's torques within this fraction of the limits
   /// A safe mode is left (reset(), stand_up()) only upright (|roll|, |pitch| below this [rad]) ...
   double safety_upright_tilt = 0.5;

@@ -53,6 +53,14 @@ class RobotModel {
   const Vector& joint_torque_limit() const;    ///< [N m], the URDF's effort limits
   const Vector& joint_velocity_limit() const;  ///< [rad/s], the URDF's velocity limits
 
+  // ---- configuration (before a controller is built on the model; not per tick) ----
+  /// Rotor inertia reflected at each joint [kg m^2] (n values, >= 0), added to M's diagonal
+  /// (Pinocchio's armature): URDFs do not carry it, a profile's [simulation] armature does.
+  void set_armature(const Eigen::Ref<const Vector>& armature);
+  const Vector& armature() const;  ///< [kg m^2], n
+  /// Replaces the URDF's effort limits [N m] (n values, > 0): some URDFs carry placeholders.
+  void set_joint_torque_limit(const Eigen::Ref<const Vector>& limit);
+
   // ---- per tick ----
   /// Evaluates every quantity below at the measured state. Checks sizes, finiteness and
   /// plausibility: a joint more than a turn beyond its URDF limits, a joint velocity above
