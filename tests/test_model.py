@@ -9,7 +9,9 @@ from conftest import random_state
 @pytest.fixture(scope="module")
 def pin_model(hyq):
     _, profile = hyq
-    return pin.buildModelFromUrdf(str(profile.urdf), pin.JointModelFreeFlyer())
+    pm = pin.buildModelFromUrdf(str(profile.urdf), pin.JointModelFreeFlyer())
+    pm.armature[6:] = profile.armature()  # the profile's rotor inertia, on M's diagonal (CRBA)
+    return pm
 
 
 def full_state(quat, omega, q, v):

@@ -304,13 +304,13 @@ def test_model_and_parameter_errors(tmp_path):
     broken = tmp_path / "broken.toml"
     broken.write_text(f'name = "broken"\nurdf_path = "{profile.urdf}"\njoints = ["a"]\nnominal_posture = [0.0]\n'
                       'joint_acceleration_limit = 500.0\nfriction = 0.8\n')
-    with pytest.raises(errors.ModelError, match="missing 'feet'"):
+    with pytest.raises(errors.ModelError, match="missing \\['feet'\\]"):
         legato.load_profile(broken)
     typo = tmp_path / "typo.toml"
     from legato import robots
 
     typo.write_text('fet = ["x"]\n' + (robots._HERE / "hyq.toml").read_text())
-    with pytest.raises(errors.UnknownNameError, match="unknown keys \\['fet'\\]"):
+    with pytest.raises(errors.UnknownNameError, match="unknown key 'fet' \\(did you mean 'feet'\\?\\)"):
         legato.load_profile(typo)
     # Every [locomotion] key is a LocomotionParameters field (the supervisor's too), or an error.
     text = (robots._HERE / "hyq.toml").read_text().replace("[locomotion]\n", "[locomotion]\nsafety_max_tilt = 0.7\n")
@@ -319,7 +319,8 @@ def test_model_and_parameter_errors(tmp_path):
                                  f'urdf_path = "{profile.urdf}"'))
     assert legato.make_locomotion(str(good)).parameters.safety_max_tilt == 0.7
     good.write_text(good.read_text().replace("safety_max_tilt", "contact_treshold"))
-    with pytest.raises(errors.UnknownNameError, match="\\[locomotion\\]: unknown locomotion parameter 'contact_treshold'"):
+    with pytest.raises(errors.UnknownNameError,
+                       match="\\[locomotion\\]: unknown key 'contact_treshold' \\(did you mean 'contact_threshold'\\?\\)"):
         legato.make_locomotion(str(good))
 
 

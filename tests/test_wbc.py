@@ -52,6 +52,7 @@ def test_hyq_standing(stack):
         r_local = oMj.rotation.T @ (p_foot - oMj.translation)
         fext[jid] += pin.Force(f_local, np.cross(r_local, f_local))
     tau = pin.rnea(pm, pd, q, np.zeros(18), wbc.joint_accelerations, fext)
+    tau[6:] += ctrl.profile.armature() * wbc.joint_accelerations[6:]  # the rotors (RNEA leaves them out)
     np.testing.assert_allclose(wbc.torques, tau[6:], atol=1e-6)
     np.testing.assert_allclose(tau[:6], 0.0, atol=1e-4)  # Eq. 4 holds
 

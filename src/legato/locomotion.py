@@ -30,8 +30,6 @@ from legato.robots import RobotProfile, load_robot
 __all__ = ["make_locomotion", "profile_gaits", "locomotion_parameters", "command"]
 
 _GAIT_FACTORIES = {"trot": Gait.trot, "crawl": Gait.crawl}
-#: [locomotion] keys of a profile that are the simulation's, not the controller's.
-SIMULATION_KEYS = ("armature",)
 #: [gaits.NAME] keys of a profile.
 GAIT_KEYS = ("cycle_time", "duty_factor", "liftoff_phase", "max_speed")
 #: [gains] keys of a profile (Sec. 5): LocomotionParameters fields.
@@ -73,7 +71,7 @@ def locomotion_parameters(profile: RobotProfile, **overrides) -> LocomotionParam
     """LocomotionParameters from a profile's [locomotion] section (any LocomotionParameters field,
     the supervisor's thresholds among them) and [gains] section, then `overrides`. A key that is
     no field is an error that names it."""
-    loco = {k: v for k, v in profile.locomotion.items() if k not in SIMULATION_KEYS}
+    loco = dict(profile.locomotion)
     unknown = [k for k in profile.gains if k not in GAIN_KEYS]
     if unknown:
         raise UnknownNameError(f"profile {profile.name}: unknown [gains] keys {unknown}; known keys are {list(GAIN_KEYS)}")

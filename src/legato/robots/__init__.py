@@ -15,6 +15,7 @@ import tomllib
 
 from legato._core import RobotModel
 from legato.errors import ModelError, UnknownNameError
+from legato.robots import schema
 
 _HERE = Path(__file__).parent
 
@@ -41,21 +42,30 @@ def robots_dir() -> Path:
 
 @dataclasses.dataclass(frozen=True)
 class RobotProfile:
+    """A parsed, validated profile (docs/profiles.md documents every key)."""
+
     name: str
     urdf: Path
     feet: list[str]
     joints: list[str]
-    nominal_posture: np.ndarray  #: [rad], in the model's joint order
-    base_height: float  #: [m]
-    torque_limit: float  #: [N m]
+    nominal_posture: np.ndarray  #: [rad], in `joints` order
     joint_acceleration_limit: float  #: [rad/s^2]
-    friction: float
+    friction: float  #: the controller's cones
     gains: dict
-    #: [locomotion] section: walking pattern generator and simulation settings (see hyq.toml)
+    #: [locomotion] section: LocomotionParameters fields
     locomotion: dict = dataclasses.field(default_factory=dict)
     #: [gaits.NAME] sections: cycle_time, duty_factor and optionally liftoff_phase per gait
     gaits: dict = dataclasses.field(default_factory=dict)
-    rest_posture: np.ndarray | None = None  #: [rad], model order; the stand-down posture
+    rest_posture: np.ndarray | None = None  #: [rad], `joints` order; the stand-down posture
+    #: [simulation] section: armature, friction (the floor's), foot_radius, limb_radius
+    simulation: dict = dataclasses.field(default_factory=dict)
+    torque_limit: np.ndarray | None = None  #: [N m], `joints` order; None: the URDF's
+    path: Path | None = None  #: the profile file
+
+    def armature(self) -> np.ndarray:
+        """[kg m^2] per joint, `joints` order."""
+        a = self.simulation.get("armature", 0.0)
+        return np.broadcast_to(np.asarray(a, dtype=float), (len(self.joints),)).copy()
 
 
 def available_robots() -> list[str]:
@@ -63,101 +73,80 @@ def available_robots() -> list[str]:
 
 
 def load_profile(name_or_path: str | Path) -> RobotProfile:
+    """A profile by name (a shipped robot) or path, checked against the schema (unknown keys
+    and wrong types are errors). The physical checks run in :func:`load_robot`."""
     path = Path(name_or_path)
     if not path.suffix:
         path = _HERE / f"{name_or_path}.toml"
     if not path.is_file():
         raise UnknownNameError(
-            f"unknown robot {str(name_or_path)!r}; known robots are {available_robots()} "
-            "(or give the path of a profile file)"
+            f"unknown robot {str(name_or_path)!r}{schema.closest(str(name_or_path), available_robots())}; "
+            f"known robots are {available_robots()} (or give the path of a profile file)"
         )
     try:
         data = tomllib.loads(path.read_text())
     except tomllib.TOMLDecodeError as exc:
         raise ModelError(f"profile {path.name} is not valid TOML: {exc}") from None
-    _check_profile(data, path)
+    schema.validate(data, f"profile {path.name}")
     urdf = Path(data["urdf_path"])
     if "urdf_package" in data:
         urdf = robots_dir() / data["urdf_package"] / urdf
     elif not urdf.is_absolute():
         urdf = path.parent / urdf  # relative to the profile, not to the current directory
-    posture = np.asarray(data["nominal_posture"], dtype=float)
-    if posture.shape != (len(data["joints"]),):
-        raise ModelError(
-            f"profile {path.name}: nominal_posture must have {len(data['joints'])} entries, "
-            f"got {posture.size}"
-        )
+    if not urdf.is_file():
+        raise ModelError(f"profile {path.name}: no URDF at {urdf}")
+    n = len(data["joints"])
+    torque = data.get("torque_limit")
     return RobotProfile(
         name=data["name"],
         urdf=urdf,
         feet=list(data["feet"]),
         joints=list(data["joints"]),
-        nominal_posture=posture,
-        base_height=float(data.get("base_height", 0.0)),
-        torque_limit=float(data.get("torque_limit", 0.0)),
-        joint_acceleration_limit=float(data["joint_acceleration_limit"]),
-        friction=float(data["friction"]),
+        nominal_posture=np.asarray(data["nominal_posture"], dtype=float),
+        joint_acceleration_limit=float(data.get("joint_acceleration_limit", 500.0)),
+        friction=float(data.get("friction", 0.8)),
         gains=dict(data.get("gains", {})),
         locomotion=dict(data.get("locomotion", {})),
         gaits={k: dict(v) for k, v in data.get("gaits", {}).items()},
-        rest_posture=_posture(data, "rest_posture", path) if "rest_posture" in data else None,
+        rest_posture=np.asarray(data["rest_posture"], dtype=float) if "rest_posture" in data else None,
+        simulation=dict(data.get("simulation", {})),
+        torque_limit=None if torque is None else np.broadcast_to(np.asarray(torque, dtype=float), (n,)).copy(),
+        path=path,
     )
 
 
-#: A profile's keys: (type, required). [locomotion], [gains] and [gaits.NAME] are tables.
-_PROFILE_KEYS = {
-    "name": (str, True), "urdf_path": (str, True), "urdf_package": (str, False), "feet": (list, True),
-    "joints": (list, True), "nominal_posture": (list, True), "rest_posture": (list, False),
-    "joint_acceleration_limit": ((int, float), True), "friction": ((int, float), True),
-    "base_height": ((int, float), False), "torque_limit": ((int, float), False),
-    "locomotion": (dict, False), "gains": (dict, False), "gaits": (dict, False),
-}
-
-
-def _check_profile(data: dict, path: Path) -> None:
-    unknown = set(data) - set(_PROFILE_KEYS)
-    if unknown:
-        raise UnknownNameError(f"profile {path.name}: unknown keys {sorted(unknown)}; known keys are "
-                               f"{sorted(_PROFILE_KEYS)}")
-    for key, (kind, required) in _PROFILE_KEYS.items():
-        if key not in data:
-            if required:
-                raise ModelError(f"profile {path.name}: missing {key!r} (required keys: "
-                                 f"{sorted(k for k, (_, r) in _PROFILE_KEYS.items() if r)})")
-            continue
-        v = data[key]
-        if not isinstance(v, kind) or isinstance(v, bool):
-            raise ModelError(f"profile {path.name}: {key} must be a "
-                             f"{'number' if kind == (int, float) else kind.__name__}, got {v!r}")
-    for key in ("feet", "joints"):
-        if not all(isinstance(x, str) for x in data[key]) or not data[key]:
-            raise ModelError(f"profile {path.name}: {key} must be a non-empty list of names, got {data[key]!r}")
-        if len(set(data[key])) != len(data[key]):
-            raise ModelError(f"profile {path.name}: {key} names a frame twice: {data[key]!r}")
-
-
-def _posture(data: dict, key: str, path: Path) -> np.ndarray:
-    posture = np.asarray(data[key], dtype=float)
-    if posture.shape != (len(data["joints"]),):
-        raise ModelError(f"profile {path.name}: {key} must have {len(data['joints'])} entries, got {posture.size}")
-    return posture
-
-
-def load_robot(name_or_profile: str | RobotProfile) -> tuple[RobotModel, RobotProfile]:
-    """The model and profile of a robot; the posture is reordered to the model's joint order."""
+def load_robot(name_or_profile: str | RobotProfile, check: bool = True) -> tuple[RobotModel, RobotProfile]:
+    """The model and profile of a robot; the postures and per-joint values are reordered to the
+    model's joint order, the profile's armature and torque limits are set on the model, and the
+    profile's physical checks run (legato.robots.checks): an error raises ModelError naming
+    every problem found, a warning is a ProfileWarning."""
     profile = (
         name_or_profile if isinstance(name_or_profile, RobotProfile) else load_profile(name_or_profile)
     )
     model = RobotModel.from_urdf_file(str(profile.urdf), profile.feet)
     index = {name: i for i, name in enumerate(profile.joints)}
     missing = [j for j in model.joint_names if j not in index]
-    if missing:
-        raise UnknownNameError(f"profile {profile.name}: joints {missing} of the URDF are not listed")
-    if list(profile.joints) == list(model.joint_names):
-        return model, profile  # already in the model's order
-    posture = np.array([profile.nominal_posture[index[j]] for j in model.joint_names])
-    rest = None
-    if profile.rest_posture is not None:
-        rest = np.array([profile.rest_posture[index[j]] for j in model.joint_names])
-    return model, dataclasses.replace(profile, nominal_posture=posture, rest_posture=rest,
+    extra = [j for j in profile.joints if j not in model.joint_names]
+    if missing or extra:
+        raise UnknownNameError(f"profile {profile.name}: joints {missing} of the URDF are not listed"
+                               if missing else f"profile {profile.name}: joints {extra} are not in the URDF "
+                               f"(its joints: {list(model.joint_names)})")
+    if list(profile.joints) != list(model.joint_names):
+        order = [index[j] for j in model.joint_names]
+
+        def reorder(v):
+            return None if v is None else np.asarray(v)[order]
+        sim = dict(profile.simulation)
+        if isinstance(sim.get("armature"), list):
+            sim["armature"] = [float(x) for x in reorder(sim["armature"])]
+        profile = dataclasses.replace(profile, nominal_posture=reorder(profile.nominal_posture),
+                                      rest_posture=reorder(profile.rest_posture),
+                                      torque_limit=reorder(profile.torque_limit), simulation=sim,
                                       joints=list(model.joint_names))
+    model.armature = profile.armature()
+    if profile.torque_limit is not None:
+        model.set_joint_torque_limit(profile.torque_limit)
+    if check:
+        from legato.robots.checks import raise_on_errors
+        raise_on_errors(model, profile)
+    return model, profile

@@ -105,7 +105,7 @@ class Plant:
         self.seed = int(seed)
         self.rng = np.random.default_rng(self.seed)
         self.options = plant or PlantOptions()
-        opts = options or SimModelOptions(armature=float(profile.locomotion.get("armature", 0.0)))
+        opts = options or SimModelOptions.from_profile(profile)
         self.sim: RobotSimModel = build_model(profile.urdf, self.joint_names, profile.feet, opts,
                                               spec_hook=self._hook(spec_hook))
         self.model = self.sim.model

@@ -38,9 +38,24 @@ class SimModelOptions:
     friction: float = 0.8            #: ground and feet (Sec. 5)
     foot_radius: float | None = None  #: sphere radius when the URDF has none at a foot [m]
     limb_radius: float = 0.03        #: capsules that replace mesh links [m]
-    armature: float = 0.0            #: rotor inertia per joint [kg m^2]
+    armature: float | dict = 0.0     #: rotor inertia [kg m^2]: one for every joint, or by joint name
     extra_damping: float = 0.0       #: added to the URDF's joint damping [N m s/rad]
     floor: bool = True
+    #: effort limits by joint name [N m] that replace the URDF's (a profile's torque_limit)
+    effort_limits: dict | None = None
+
+    @classmethod
+    def from_profile(cls, profile) -> SimModelOptions:
+        """The options a robot profile's [simulation] table and torque_limit give."""
+        sim = profile.simulation
+        arm = profile.armature()
+        kw = {"armature": dict(zip(profile.joints, (float(a) for a in arm), strict=True))}
+        for key in ("friction", "foot_radius", "limb_radius"):
+            if key in sim:
+                kw[key] = float(sim[key])
+        if profile.torque_limit is not None:
+            kw["effort_limits"] = dict(zip(profile.joints, (float(t) for t in profile.torque_limit), strict=True))
+        return cls(**kw)
 
 
 def _floats(text: str | None, n: int, default: float = 0.0) -> np.ndarray:
@@ -214,8 +229,10 @@ def build_spec(urdf_path: str | Path, joint_names: list[str], foot_names: list[s
                 friction = float(dyn.get("friction", 0.0)) if dyn is not None else 0.0
                 joint.damping = [damping + opt.extra_damping, 0.0, 0.0]
                 joint.frictionloss = friction
-                joint.armature = opt.armature
+                joint.armature = opt.armature.get(jn, 0.0) if isinstance(opt.armature, dict) else opt.armature
                 effort = float(lim.get("effort", 0.0)) if lim is not None else 0.0
+                if opt.effort_limits and jn in opt.effort_limits:
+                    effort = opt.effort_limits[jn]
                 found_joints.append((jn, effort))
             elif jtype != "fixed":
                 raise ModelError(f"URDF {urdf_path}: joint type {jtype!r} of {j.get('name')} is not supported")
