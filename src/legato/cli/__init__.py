@@ -4,6 +4,8 @@
     legato run --robot hyq --gait trot --vx 0.3 --duration 20 [--viewer] [--commands FILE]
     legato scenario NAME [--video]   one scenario: log, metrics, plots (and video) in runs/scenarios/
     legato scenarios [--workers N]   every scenario and the terrain matrix, in parallel; results table
+    legato robot init URDF [--srdf SRDF] -o PROFILE.toml    a profile generated from a URDF
+    legato robot check PROFILE.toml  the profile's schema and physical checks
     legato wbc-demo                  one whole-body solve per stack on HyQ standing
     legato bench wbc|loop            benchmarks (medians and percentiles)
     legato cmake-prefix              CMAKE_PREFIX_PATH for a C++ program using this installation
@@ -14,6 +16,7 @@ import argparse
 import math
 import sys
 
+from legato.cli import robot as robot_cli
 from legato.cli import robustness as robustness_cli
 from legato.cli import run as run_cli
 from legato.cli import scenarios as scenarios_cli
@@ -143,6 +146,19 @@ def _parser() -> argparse.ArgumentParser:
     rb.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
     rb.add_argument("--out", default="runs/robustness")
     rb.set_defaults(func=robustness_cli.robustness_command)
+    ro = sub.add_parser("robot", help="robot profiles: init (from a URDF), check")
+    ro_sub = ro.add_subparsers(dest="robot_cmd", required=True, parser_class=_Parser)
+    ri = ro_sub.add_parser("init", help="generate a profile from a URDF (and SRDF); every value commented")
+    ri.add_argument("urdf")
+    ri.add_argument("--srdf", default=None, help="the SRDF: its end effectors, leg groups and 'standing' state")
+    ri.add_argument("--name", default=None, help="the robot's name (default: the URDF's file name)")
+    ri.add_argument("--feet", default=None, help="the foot frames LF,RF,LH,RH (default: found in the tree)")
+    ri.add_argument("-o", "--output", required=True, help="the profile to write (.toml)")
+    ri.add_argument("--force", action="store_true", help="overwrite an existing file")
+    ri.set_defaults(func=robot_cli.init_command)
+    rc = ro_sub.add_parser("check", help="a profile's schema and physical checks (also run at every load)")
+    rc.add_argument("profile", help="a robot name or a profile .toml")
+    rc.set_defaults(func=robot_cli.check_command)
     w = sub.add_parser("wbc-demo", help="HyQ standing: one WBC solve per stack")
     w.add_argument("--robot", default="hyq")
     w.set_defaults(func=tools.wbc_demo_command)
