@@ -13,14 +13,14 @@ from pathlib import Path
 MOTION_OPTIONS = ("gait", "vx", "vy", "yaw_rate", "roll", "pitch", "height")
 
 
-def noise_model(name: str):
+def noise_model(name: str, model=None):
     from legato.errors import InvalidParameterError
     from legato.sim.runner import SensorNoise
 
     if name == "none":
         return SensorNoise()
     if name == "realistic":
-        return SensorNoise.realistic()
+        return SensorNoise.realistic(model)
     raise InvalidParameterError(f"noise must be 'none' or 'realistic', got {name!r}")
 
 
@@ -64,6 +64,19 @@ def print_summary(log, out=None) -> None:
     print("\n".join(lines), file=out)
 
 
+def print_model_repairs(sim_model, out=None) -> None:
+    """What the MuJoCo model builder changed from the URDF (urdf_to_mjspec.py says why)."""
+    out = out or sys.stdout
+    parts = []
+    if sim_model.replaced_meshes:
+        parts.append(f"{len(sim_model.replaced_meshes)} collision meshes replaced by primitives")
+    if sim_model.dropped_inertials:
+        parts.append(f"inertials dropped (under 1e-4 kg): {', '.join(sim_model.dropped_inertials)}")
+    if sim_model.repaired_inertials:
+        parts.append(f"inertia tensors repaired: {', '.join(sim_model.repaired_inertials)}")
+    print("  model repairs      " + ("; ".join(parts) if parts else "none"), file=out, flush=True)
+
+
 def run_command(args) -> int:
     from legato.errors import InvalidParameterError
     from legato.locomotion import make_locomotion
@@ -92,7 +105,7 @@ def run_command(args) -> int:
 
     plant = PlantOptions(friction=getattr(args, "friction", None), actuation_delay=getattr(args, "delay", 0.0),
                          payload_kg=getattr(args, "payload", 0.0))
-    sim = Simulation(args.robot, controller, seed=args.seed, noise=noise_model(args.noise), start=args.start,
+    sim = Simulation(args.robot, controller, seed=args.seed, noise=noise_model(args.noise, controller.model), start=args.start,
                      plant=plant)
     quiet = args.quiet
 
@@ -111,6 +124,7 @@ def run_command(args) -> int:
                               f", payload {plant.payload_kg:g} kg" if plant.payload_kg else ""])
         print(f"legato run: {sim.robot}, stack {sim.stack}, {args.duration:.1f} s walking after a "
               f"{args.walk_start:.1f} s stand-up, seed {args.seed}{conditions}", flush=True)
+        print_model_repairs(sim.plant.sim)
     log = sim.run(args.duration, schedule, walk_start=args.walk_start, progress=progress)
     print_summary(log)
     path = log.save(out)

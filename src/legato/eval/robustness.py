@@ -215,7 +215,9 @@ def run_trial(trial: Trial) -> dict:
         rec["payload_kg"] = round(trial.get("fraction") * mass, 2)
         rec["ok"] = not _fell(_walk(r, st, seed, 20.0, trot, plant=PlantOptions(payload_kg=rec["payload_kg"])))
     elif c == "noise":
-        base = SensorNoise.realistic()
+        from legato.robots import load_robot
+
+        base = SensorNoise.realistic(load_robot(r)[0])
         noise = SensorNoise(**{f.name: getattr(base, f.name) * trial.get("scale") for f in dataclasses.fields(base)})
         rec["ok"] = not _fell(_walk(r, st, seed, 15.0, trot, noise=noise))
     elif c in ("blocks", "rough"):

@@ -18,6 +18,19 @@ def _stats(x) -> dict:
     return {"mean": float(np.mean(x)), "mean_abs": float(np.mean(np.abs(x))), "max_abs": float(np.max(np.abs(x)))}
 
 
+#: Stood up: the true base height, over the half second from the walk start, reached this
+#: fraction of the height reference (a robot that never rose reports it was standing otherwise).
+STOOD_HEIGHT_FRACTION = 0.8
+
+
+def _reached_height(t, height, reference, walk_start) -> bool:
+    window = (t >= walk_start) & (t < walk_start + 0.5)
+    if not window.any():
+        return False
+    h = np.where(np.isfinite(height[window]), height[window], 0.0)
+    return bool(np.median(h) >= STOOD_HEIGHT_FRACTION * np.median(reference[window]))
+
+
 def summarize(t, arrays, columns, walk_start, dt, ctrl_times, wall, stats) -> dict:
     """The summary of a logged run. `stats` holds the controller's counters (touchdowns,
     late_touchdowns, saturated_ticks) at the end of the run."""
@@ -43,7 +56,8 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, wall, stats) -> di
     falls = fall_ticks.size > 0
     stood = np.isin(mode, [LocomotionMode.STANDING.value, LocomotionMode.WALKING.value])
     active = mode != LocomotionMode.IDLE.value
-    height_err = support_height(arrays) - c[:, col("height_reference")]
+    true_height = support_height(arrays)
+    height_err = true_height - c[:, col("height_reference")]
     height_err = np.where(np.isfinite(height_err), height_err, 0.0)
     mean_cmd = cmd[steady].mean(axis=0)
     # The first safe mode the controller entered, why, and when (s after the walk start).
@@ -74,7 +88,7 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, wall, stats) -> di
         "sensor_readings_replaced": int(c[:, col("sensors_replaced")].sum()),
         "non_foot_contact_ticks": int((non_foot[walk] > 0).sum()),
         "trunk_contact_ticks": int((trunk[walk] > 0).sum()),
-        "stood_up": bool(stood[walk].all()),
+        "stood_up": bool(stood[walk].all()) and _reached_height(t, true_height, c[:, col("height_reference")], walk_start),
         "late_touchdowns": int(stats["late_touchdowns"]),
         "touchdowns": int(stats["touchdowns"]),
         "saturated_ticks": int(stats["saturated_ticks"]),

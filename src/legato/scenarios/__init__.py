@@ -209,8 +209,8 @@ def run_scenario(scenario: Scenario | str, out_dir: str | Path | None = "runs/sc
 
     sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
     terrain = Terrain.from_dict(sc.terrain)
-    noise = SensorNoise.realistic() if sc.noise == "realistic" else SensorNoise()
     controller = make_locomotion(sc.robot, stack=sc.stack, **sc.controller)
+    noise = SensorNoise.realistic(controller.model) if sc.noise == "realistic" else SensorNoise()
     sim = Simulation(sc.robot, controller, seed=sc.seed, noise=noise, terrain=terrain, plant=sc.plant)
     points = [CommandPoint.from_dict(c, f"{sc.name}: command {i}") for i, c in enumerate(sc.command)]
     pushes = [Disturbance.from_dict(d, f"{sc.name}: disturbance {i}") for i, d in enumerate(sc.disturbance)]

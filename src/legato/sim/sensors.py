@@ -31,11 +31,23 @@ class SensorNoise:
         for f in dataclasses.fields(self):
             check_number(getattr(self, f.name), f"SensorNoise.{f.name}", 0.0)
 
+    #: The torque noise's robot size, mass x leg length [kg m] (ANYmal C: 52.1 kg x 0.652 m).
+    REFERENCE_SIZE = 34.0
+
     @classmethod
-    def realistic(cls) -> SensorNoise:
-        """Orders of magnitude of a tactical-grade IMU and 16-bit encoders."""
+    def realistic(cls, model=None) -> SensorNoise:
+        """Orders of magnitude of a tactical-grade IMU and 16-bit encoders, and 0.5 N m of torque
+        noise for a robot of ANYmal C's size or larger; for a smaller `model` (a RobotModel), the
+        torque noise shrinks with mass x leg length (Go1 0.08 N m, Solo-12 0.012 N m): 0.5 N m on a
+        2.5 kg robot is a quarter of what it needs to stand."""
+        tau = 0.5
+        if model is not None:
+            hips = np.array([model.hip_position_base(i) for i in range(model.n_feet)])
+            legs = np.mean([np.linalg.norm(model.reference_kinematics(np.zeros(model.n_joints))[0][:, i] - hips[i])
+                            for i in range(model.n_feet)])
+            tau *= min(1.0, model.total_mass * legs / cls.REFERENCE_SIZE)
         return cls(gyro_std=0.005, gyro_bias_std=0.002, orientation_std=0.002, q_std=1e-4,
-                   dq_std=0.01, tau_std=0.5)
+                   dq_std=0.01, tau_std=tau)
 
     def any(self) -> bool:
         return any(v > 0 for v in dataclasses.astuple(self))
