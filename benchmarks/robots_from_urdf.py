@@ -3,7 +3,7 @@ then `legato run` from lying down, 10 s of trot and crawl on both stacks, at spe
 size (ANYmal C's 0.5 and 0.15 m/s x sqrt(leg length ratio), Froude). Prints one line per run
 (MuJoCo's ground truth) and the count of falls; the README's "Any quadruped" table.
 
-    python benchmarks/robots_from_urdf.py [ROBOTS|all] [--workers 2] [--out DIR]
+    python benchmarks/robots_from_urdf.py [ROBOTS|all] [--workers 2] [--out DIR] [--no-srdf]
 """
 from __future__ import annotations
 
@@ -31,13 +31,13 @@ CASES = {
 }
 
 
-def init(name: str, out: Path) -> float:
+def init(name: str, out: Path, use_srdf: bool = True) -> float:
     from legato.robots.generate import generate_profile
     from legato.robots.geometry import Quadruped
 
     urdf, srdf = CASES[name]
     R = robots_dir()
-    gen = generate_profile(R / urdf, R / srdf if srdf else None, name=name, profile_dir=out)
+    gen = generate_profile(R / urdf, R / srdf if srdf and use_srdf else None, name=name, profile_dir=out)
     (out / f"{name}.toml").write_text(gen.to_toml())
     ref = Quadruped(*_ref())
     return Quadruped(R / urdf, gen.value("", "feet")).leg_length / ref.leg_length
@@ -71,11 +71,12 @@ def main() -> int:
     ap.add_argument("robots", nargs="?", default="all")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", default=None)
+    ap.add_argument("--no-srdf", action="store_true", help="generate from the URDFs alone")
     args = ap.parse_args()
     names = list(CASES) if args.robots == "all" else args.robots.split(",")
     out = Path(args.out or tempfile.mkdtemp(prefix="legato-robots-"))
     out.mkdir(parents=True, exist_ok=True)
-    scale = {n: init(n, out) for n in names}
+    scale = {n: init(n, out, not args.no_srdf) for n in names}
     jobs = [(n, st, g, scale[n], out) for n, st, g in itertools.product(names, ["S1", "S3"], ["trot", "crawl"])]
     falls = 0
     with ProcessPoolExecutor(args.workers) as ex:

@@ -208,6 +208,17 @@ def test_init_command_writes_a_profile_that_loads(tmp_path, capsys):
     assert "give --force" in capsys.readouterr().err
 
 
+def test_armature_read_from_the_urdf(tmp_path):
+    """A URDF whose joints carry <dynamics armature=...> gives the profile its rotor inertia."""
+    text = GO1[0].read_text()
+    text = re.sub(r'(<joint name="(\w+)_joint" type="revolute">)', r'\1<dynamics damping="0" friction="0" armature="0.0123"/>', text)
+    urdf = tmp_path / "go1_armature.urdf"
+    urdf.write_text(text)
+    gen = generate_profile(urdf, None, name="go1a", profile_dir=tmp_path)
+    assert gen.value("simulation", "armature") == [0.0123] * 12
+    assert "the URDF's" in gen.to_toml()
+
+
 def test_armature_and_torque_limits_reach_the_controllers_model():
     """The profile's armature is on M's diagonal (Pinocchio's CRBA plus armature), its
     torque_limit replaces the URDF's effort limits, in the controller and in MuJoCo."""

@@ -61,7 +61,10 @@ def _order(model, data, feet: list[str]) -> list[str]:
 
 def find_feet(urdf: str | Path, srdf: str | Path | None = None) -> list[str]:
     """The four foot frames, ordered LF, RF, LH, RH."""
-    model = pin.buildModelFromUrdf(str(urdf), pin.JointModelFreeFlyer())
+    try:
+        model = pin.buildModelFromUrdf(str(urdf), pin.JointModelFreeFlyer())
+    except (RuntimeError, ValueError) as exc:
+        raise ModelError(f"cannot read the URDF {urdf}: {exc}") from None
     data = model.createData()
     feet: list[str] = []
     if srdf is not None:
@@ -88,10 +91,15 @@ def find_feet(urdf: str | Path, srdf: str | Path | None = None) -> list[str]:
         leaves = [j for j in range(2, model.njoints) if j not in children]
         chains = {j: [k for k in model.supports[j] if k >= 2] for j in leaves}
         legs = [j for j, c in chains.items() if len(c) >= 3]
+        if len(legs) > 4:  # an arm or a head: keep the chains that end in a frame named like a foot
+            named = [j for j in legs if FOOT_NAME.search(_foot_of(model, data, j))]
+            legs = named if len(named) == 4 else legs
         if len(legs) != 4:
+            lengths = {model.names[j]: len(c) for j, c in chains.items()}
             raise ModelError(
                 f"{Path(urdf).name}: found {len(legs)} leaf chains of three or more joints, not 4 legs "
-                f"({[model.names[j] for j in legs]}); give the feet with --feet LF RF LH RH")
+                f"(leaf joints and their chains' joint counts: {lengths}; Legato's legs have 3 joints: "
+                "hip abduction, hip flexion, knee); give the feet with --feet LF,RF,LH,RH")
         feet = [_foot_of(model, data, j) for j in legs]
     return _order(model, data, feet)
 

@@ -134,6 +134,9 @@ def _knee_signs(robot: Quadruped, seed: np.ndarray | None) -> list[float]:
 def _posture(robot: Quadruped, signs, seed: np.ndarray | None) -> tuple[np.ndarray, float]:
     """Nominal posture: feet under the hip-flexion joints at STANDING_EXTENSION L, centroid under the CoM."""
     q = np.zeros(robot.n) if seed is None else seed.copy()
+    # Joints outside the legs (an arm): the SRDF's state, else 0, or mid-range where 0 is outside.
+    mid = 0.5 * (robot.lower + robot.upper)
+    q = np.where((q < robot.lower) | (q > robot.upper), mid, q)
     for i, leg in enumerate(robot.legs):  # a bent start on the chosen side
         hfe, kfe = leg.q_index[1], leg.q_index[2]
         q[leg.q_index[0]] = 0.0
@@ -229,6 +232,22 @@ def _rest(robot: Quadruped, nominal: np.ndarray, signs, trunk_bottom: float | No
             if ground is None or z >= ground - 0.005:
                 break
     return q
+
+
+def _urdf_armature(urdf: Path, joints: list[str]) -> list[float] | None:
+    """Rotor inertia from the URDF where every actuated joint gives one: an `armature` attribute of
+    the joint or of its <dynamics> element (MuJoCo's URDF extension), or None."""
+    import xml.etree.ElementTree as ET
+
+    values = {}
+    for j in ET.parse(urdf).getroot().iter("joint"):
+        dyn = j.find("dynamics")
+        v = j.get("armature") or (dyn.get("armature") if dyn is not None else None)
+        if v is not None:
+            values[j.get("name")] = float(v)
+    if not all(n in values for n in joints):
+        return None
+    return [values[n] for n in joints]
 
 
 def _rounded(v, nd=4):
@@ -363,8 +382,13 @@ def generate_profile(urdf: str | Path, srdf: str | Path | None = None, name: str
         tables[f"gaits.{gait}"] = entries
     tables["gains"] = gain_entries
     arm_ref = float(sim_ref.get("armature", 0.0))
+    urdf_armature = _urdf_armature(urdf, robot.joint_names)
+    if urdf_armature is not None:
+        armature = Entry("armature", urdf_armature, "[kg m^2] the URDF's (armature of each joint's <dynamics>)")
+    else:
+        armature = Entry("armature", arm_ref * ir[2], f"[kg m^2] {arm_ref:g} x the knee's inertia ratio (the URDF has none)")
     tables["simulation"] = [
-        Entry("armature", arm_ref * ir[2], f"[kg m^2] {arm_ref:g} x the knee's inertia ratio (the URDF has none)"),
+        armature,
         Entry("friction", float(sim_ref.get("friction", 0.8)), "the floor's (Sec. 5)"),
         Entry("foot_radius", foot_radius, "[m] where the URDF has no sphere at a foot: 0.02 x s"),
         Entry("limb_radius", limb_radius, "[m] capsules for the links' meshes: 0.03 x s"),
