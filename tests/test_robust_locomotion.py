@@ -196,3 +196,32 @@ def test_a_slippery_floor_walks_with_the_controllers_friction_set_to_it(robot):
     assert log.summary["mean_velocity"]["vx"] > 0.15
     with pytest.raises(errors.InvalidParameterError, match="friction must be a finite number > 0"):
         legato.make_locomotion(robot, friction=0.0)
+
+
+def test_commands_outside_the_envelope_are_clamped_and_flagged():
+    """A twist beyond the legs' reach is scaled to it and a height beyond its range clamped; the
+    log's command_clamped column and the summary say so; the robot walks at the boundary."""
+    import warnings
+
+    from legato.robots.checks import ProfileWarning
+
+    warnings.simplefilter("ignore", ProfileWarning)
+    sim = Simulation("go1", stack="S1")
+    p = sim.ctrl.parameters
+    v_max = min(p.max_stride / sim.ctrl.gaits[0].stance_time, p.max_command_speed)  # the trot's
+    log = sim.run(5.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=3.0, height=1.0,
+                                                      roll=0.3)]), walk_start=3.0)
+    s = log.summary
+    assert not s["fell"] and s["safe_mode"] is None
+    walking = log.t >= 3.0
+    assert s["command_clamped_ticks"] == {"twist": walking.sum(), "height": walking.sum(), "tilt": walking.sum()}
+    roll_ref = log.arrays["controller"][:, log.columns["controller"].index("roll_reference")]
+    assert np.abs(roll_ref).max() <= p.tilt_envelope + 1e-9
+    assert s["mean_velocity"]["vx"] == pytest.approx(v_max, rel=0.15)
+    h_ref = log.arrays["controller"][:, log.columns["controller"].index("height_reference")]
+    assert h_ref.max() <= p.max_height_fraction * p.nominal_height + 1e-9
+    inside = Simulation("go1", stack="S1").run(3.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.2)]),
+                                               walk_start=3.0)
+    assert inside.summary["command_clamped_ticks"] == {"twist": 0, "height": 0, "tilt": 0}
+    with pytest.raises(errors.InvalidParameterError, match="min_height_fraction must be in \\(0, 1\\]"):
+        legato.make_locomotion("go1", min_height_fraction=1.2)

@@ -27,7 +27,7 @@ from legato._core import (
 from legato.errors import InvalidParameterError, UnknownNameError
 from legato.robots import RobotProfile, load_robot
 
-__all__ = ["make_locomotion", "profile_gaits", "locomotion_parameters", "command"]
+__all__ = ["make_locomotion", "profile_gaits", "locomotion_parameters", "command", "envelope"]
 
 _GAIT_FACTORIES = {"trot": Gait.trot, "crawl": Gait.crawl}
 #: [gaits.NAME] keys of a profile.
@@ -116,3 +116,32 @@ def command(vx=0.0, vy=0.0, yaw_rate=0.0, roll=0.0, pitch=0.0, yaw=0.0, height=-
     c.height = float(height)
     c.step_height = float(step_height)
     return c
+
+
+def envelope(robot: str | RobotProfile = "hyq") -> dict:
+    """The command envelope a profile's parameters give (what the command shaping lets through;
+    a command outside is clamped and flagged in the log's command_clamped column, or, for roll,
+    pitch beyond max_command_tilt and step height, refused with an error): per gait the largest
+    |v| + |yaw rate| r_hip [m/s] (max_stride over the stance time, and the gait's max_speed),
+    the largest speed and yaw rate alone (also within max_command_speed and max_command_yaw_rate);
+    the roll and pitch offsets [rad] (tilt_envelope); the height range [m]; the step height [m]."""
+    import warnings
+
+    from legato.robots.checks import ProfileWarning
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ProfileWarning)
+        model, profile = load_robot(robot)
+    p = locomotion_parameters(profile)
+    r_hip = max(float(np.linalg.norm(np.asarray(model.hip_position_base(i))[:2])) for i in range(model.n_feet))
+    gaits = {}
+    for g in profile_gaits(profile):
+        reach = p.max_stride / g.stance_time  # |v| + |yaw rate| r_hip
+        if g.max_speed > 0:
+            reach = min(reach, g.max_speed)
+        gaits[g.name] = {"reach": reach, "speed": min(reach, p.max_command_speed),
+                         "yaw_rate": min(reach / r_hip, p.max_command_yaw_rate),
+                         "cycle_time": g.cycle_time, "duty_factor": g.duty_factor}
+    return {"robot": profile.name, "hip_radius": r_hip, "gaits": gaits, "tilt": p.tilt_envelope,
+            "height": (p.min_height_fraction * p.nominal_height, p.max_height_fraction * p.nominal_height),
+            "nominal_height": p.nominal_height, "step_height": (p.step_height, p.max_step_height)}

@@ -14,7 +14,19 @@ void CommandShaper::shape_twist(const Eigen::Vector3d& command, double stance_ti
   const double v = target.head<2>().norm() + std::abs(target.z()) * hip_radius;
   double v_max = p.max_stride / stance_time;
   if (max_speed > 0.0) v_max = std::min(v_max, max_speed);
-  if (v > v_max) target *= v_max / v;
+  twist_clamped_ = 0;
+  if (v > v_max) {
+    target *= v_max / v;
+    twist_clamped_ = kTwistScaled;
+  }
+  // The envelope's own bounds, the direction kept.
+  const double speed = target.head<2>().norm(), yaw = std::abs(target.z());
+  const double k = std::min(speed > p.max_command_speed ? p.max_command_speed / speed : 1.0,
+                            yaw > p.max_command_yaw_rate ? p.max_command_yaw_rate / yaw : 1.0);
+  if (k < 1.0) {
+    target *= k;
+    twist_clamped_ = kTwistScaled;
+  }
   const double a_lin = p.linear_acceleration_limit * p.dt;
   const double a_yaw = p.yaw_acceleration_limit * p.dt;
   twist_.x() = rate_limit(twist_.x(), target.x(), a_lin);
@@ -24,11 +36,21 @@ void CommandShaper::shape_twist(const Eigen::Vector3d& command, double stance_ti
 
 void CommandShaper::shape_orientation(const Eigen::Vector3d& target, const LocomotionParameters& p) {
   const double step = p.orientation_rate * p.dt;
-  for (int k = 0; k < 3; ++k) rpy_offset_(k) = rate_limit(rpy_offset_(k), target(k), step);
+  tilt_clamped_ = 0;
+  for (int k = 0; k < 3; ++k) {
+    double t = target(k);
+    if (k < 2 && std::abs(t) > p.tilt_envelope) {
+      t = std::copysign(p.tilt_envelope, t);
+      tilt_clamped_ = kTiltClamped;
+    }
+    rpy_offset_(k) = rate_limit(rpy_offset_(k), t, step);
+  }
 }
 
 void CommandShaper::shape_height(double target, const LocomotionParameters& p) {
-  height_ = rate_limit(height_, target, p.height_rate * p.dt);
+  const double lo = p.min_height_fraction * p.nominal_height, hi = p.max_height_fraction * p.nominal_height;
+  height_clamped_ = (target < lo || target > hi) ? kHeightClamped : 0;
+  height_ = rate_limit(height_, std::clamp(target, lo, hi), p.height_rate * p.dt);
 }
 
 }  // namespace legato

@@ -35,6 +35,7 @@ void LocomotionParameters::validate(int n, int n_feet) const {
       {orientation_kd, "LocomotionParameters.orientation_kd"},
       {joint_acceleration_limit, "LocomotionParameters.joint_acceleration_limit"},
       {max_command_tilt, "LocomotionParameters.max_command_tilt"},
+      {tilt_envelope, "LocomotionParameters.tilt_envelope"},
       {max_step_height, "LocomotionParameters.max_step_height"},
       {max_stance_lag, "LocomotionParameters.max_stance_lag"},
       {heading_rate_filter_time, "LocomotionParameters.heading_rate_filter_time"},
@@ -60,6 +61,17 @@ void LocomotionParameters::validate(int n, int n_feet) const {
   detail::check_non_negative(reach_depth, "LocomotionParameters.reach_depth", "m");
   detail::check_non_negative(touchdown_timeout_phase, "LocomotionParameters.touchdown_timeout_phase");
   detail::check_non_negative(load_time, "LocomotionParameters.load_time", "s");
+  if (!(max_command_speed > 0.0) || !(max_command_yaw_rate > 0.0)) {
+    throw InvalidParameterError("LocomotionParameters.max_command_speed and max_command_yaw_rate must be > 0 "
+                                "(infinity: no bound), got " + std::to_string(max_command_speed) + " and " +
+                                std::to_string(max_command_yaw_rate));
+  }
+  if (!(min_height_fraction > 0.0 && min_height_fraction <= 1.0 && max_height_fraction >= 1.0 &&
+        std::isfinite(max_height_fraction))) {
+    throw InvalidParameterError("LocomotionParameters.min_height_fraction must be in (0, 1] and max_height_fraction "
+                                "finite and >= 1, got " + std::to_string(min_height_fraction) + " and " +
+                                std::to_string(max_height_fraction));
+  }
   detail::check_non_negative(min_normal_force, "LocomotionParameters.min_normal_force", "N");
   if (!(min_normal_force < max_normal_force)) {
     throw InvalidParameterError("LocomotionParameters.min_normal_force must be below max_normal_force (" +

@@ -46,6 +46,7 @@ void visit(const LocomotionController& c, V& v) {
   v.scalar("velocity_estimate_x", [&] { return c.estimated_velocity().x(); });
   v.scalar("velocity_estimate_y", [&] { return c.estimated_velocity().y(); });
   v.scalar("velocity_estimate_z", [&] { return c.estimated_velocity().z(); });
+  v.scalar("command_clamped", [&] { return static_cast<double>(c.command_clamped()); });
 }
 
 /// Collects the names ("leg_phase_2", "force_estimate_0_z", "tau_11").

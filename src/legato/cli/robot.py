@@ -48,6 +48,16 @@ def _report(load) -> int:
     for w in caught:
         if issubclass(w.category, ProfileWarning):
             print(f"warning: {w.message}")
+    from legato.locomotion import envelope
+
+    env = envelope(profile)
+    for name, g in env["gaits"].items():
+        print(f"envelope {name:6s} |v| + |yaw rate| x {env['hip_radius']:.3f} m <= {g['reach']:.2f} m/s, "
+              f"|v| <= {g['speed']:.2f} m/s, |yaw rate| <= {g['yaw_rate']:.2f} rad/s (cycle {g['cycle_time']:.3f} s, "
+              f"duty {g['duty_factor']:.2f})")
+    lo, hi = env["height"]
+    print(f"envelope height {lo:.3f} to {hi:.3f} m (nominal {env['nominal_height']:.3f}), roll and pitch offsets "
+          f"+-{env['tilt']:.2f} rad, step height {env['step_height'][0]:.3f} m (at most {env['step_height'][1]:.2f})")
     n = len(check_robot(model, profile))
     print(f"ok: {profile.name} ({model.total_mass:.2f} kg, {model.n_joints} joints, feet {list(profile.feet)}): "
           f"schema and physical checks passed" + (f", {n} warning(s)" if n else ""))

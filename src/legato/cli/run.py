@@ -38,6 +38,17 @@ def check_writable(out: Path) -> None:
         raise InvalidParameterError(f"cannot write the log to {str(out)!r}: {exc.strerror or exc}") from None
 
 
+def _clamp_line(ticks: dict) -> str:
+    parts = []
+    if ticks.get("twist"):
+        parts.append(f"twist scaled to the legs' reach or the gait's max_speed on {ticks['twist']} ticks")
+    if ticks.get("height"):
+        parts.append(f"height clamped to its range on {ticks['height']} ticks")
+    if ticks.get("tilt"):
+        parts.append(f"roll or pitch clamped to the tilt envelope on {ticks['tilt']} ticks")
+    return "WARNING: outside the envelope, " + "; ".join(parts) if parts else "inside the envelope"
+
+
 def print_summary(log, out=None) -> None:
     out = out or sys.stdout
     s = log.summary
@@ -57,6 +68,7 @@ def print_summary(log, out=None) -> None:
                                      if s.get("safe_mode") else "no safe mode")
         + (f"; {s['sensor_readings_replaced']} sensor readings replaced" if s.get("sensor_readings_replaced") else ""),
         f"  touch-downs        {s['touchdowns']} ({s['late_touchdowns']} ended by the timeout)",
+        "  commands           " + _clamp_line(s.get("command_clamped_ticks", {})),
         f"  controller / tick  median {s['controller_us']['median']:.1f} us, p99 {s['controller_us']['p99']:.1f} us, max {s['controller_us']['max']:.0f} us",
         f"  WBC                {s['wbc_degraded_ticks']} degraded, {s['wbc_failed_ticks']} failed ticks; {s['saturated_ticks']} ticks with a torque clipped",
         f"  wall time          {s['wall_s']:.1f} s (real-time factor {s['real_time_factor']:.1f})",

@@ -31,6 +31,14 @@ def _reached_height(t, height, reference, walk_start) -> bool:
     return bool(np.median(h) >= STOOD_HEIGHT_FRACTION * np.median(reference[window]))
 
 
+def _clamped(c, col, walk) -> dict:
+    """Walking ticks on which the command was outside the envelope and clamped, by kind (the
+    CommandClamp bits of the log's command_clamped column)."""
+    bits = c[walk, col("command_clamped")].astype(int)
+    return {"twist": int(((bits & 1) > 0).sum()), "height": int(((bits & 2) > 0).sum()),
+            "tilt": int(((bits & 4) > 0).sum())}
+
+
 def summarize(t, arrays, columns, walk_start, dt, ctrl_times, wall, stats) -> dict:
     """The summary of a logged run. `stats` holds the controller's counters (touchdowns,
     late_touchdowns, saturated_ticks) at the end of the run."""
@@ -88,6 +96,7 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, wall, stats) -> di
         "sensor_readings_replaced": int(c[:, col("sensors_replaced")].sum()),
         "non_foot_contact_ticks": int((non_foot[walk] > 0).sum()),
         "trunk_contact_ticks": int((trunk[walk] > 0).sum()),
+        "command_clamped_ticks": _clamped(c, col, walk),
         "stood_up": bool(stood[walk].all()) and _reached_height(t, true_height, c[:, col("height_reference")], walk_start),
         "late_touchdowns": int(stats["late_touchdowns"]),
         "touchdowns": int(stats["touchdowns"]),

@@ -357,10 +357,14 @@ def generate_profile(urdf: str | Path, srdf: str | Path | None = None, name: str
     for key, kind in (("max_stride", "length"), ("max_stance_lag", "length"), ("foothold_feedback_max", "length"),
                       ("max_height_correction", "length"), ("load_time", "time"), ("stand_down_time", "time"),
                       ("foothold_feedback_gain", "time"), ("height_rate", "speed"), ("height_estimate_rate", "speed"),
-                      ("velocity_consensus_gate", "speed"), ("yaw_acceleration_limit", "rate"),
+                      ("velocity_consensus_gate", "speed"), ("max_command_speed", "speed"),
+                      ("max_command_yaw_rate", "rate_sqrt"), ("yaw_acceleration_limit", "rate"),
                       ("damping_kd", "impedance_d")):
         base = float(loco.get(key, d[key]))
+        if not math.isfinite(base):
+            continue  # no bound in the reference: none here either
         factor, how = {"length": (s, "x s"), "time": (rs, "x sqrt(s)"), "speed": (rs, "x sqrt(s)"),
+                       "rate_sqrt": (1 / rs, "/ sqrt(s)"),
                        "rate": (1 / s, "/ s"), "impedance_d": (ir.mean() / rs, "x inertia ratio / sqrt(s)")}[kind]
         loco_entries.append(Entry(key, base * factor, f"{base:g} {how}"))
     gain_entries = [

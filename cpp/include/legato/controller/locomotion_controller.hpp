@@ -120,6 +120,9 @@ class LocomotionController : private LegTransitionHandler {
   const Matrix3X& estimated_forces() const { return contact_estimator_.forces(); }
   double estimated_height() const { return height_estimator_.estimate(); }  ///< Eq. 17 [m]
   double height_reference() const { return shaper_.height(); }
+  /// CommandClamp bits of this tick: the command was outside the envelope and was clamped
+  /// (twist scaled to the legs' reach or the gait's max_speed; height to its range).
+  unsigned command_clamped() const { return shaper_.clamped(); }
   /// Desired foot positions and velocities (base-centred, world-aligned) [m], [m/s], 3 x n_feet.
   const Matrix3X& foot_reference() const { return foot_ref_; }
   const Matrix3X& foot_velocity_reference() const { return foot_vel_ref_; }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 
 #include "legato/core/types.hpp"
 
@@ -50,7 +51,20 @@ struct LocomotionParameters {
   /// Commanded roll and pitch offsets are refused beyond this [rad]: the trunk task's
   /// linearization and the legs' reach were measured up to 0.15 rad (README envelope).
   double max_command_tilt = 0.6;
+  /// Roll and pitch offsets beyond this [rad] (and below max_command_tilt) are clamped to it and
+  /// flagged in command_clamped: at 0.15 rad both robots trot and stand (2026-12-14), at 0.25 a
+  /// pitched ANYmal trot fell.
+  double tilt_envelope = 0.15;
+  /// The twist's envelope beyond the legs' reach (max_stride): |(vx, vy)| <= max_command_speed
+  /// [m/s] and |yaw rate| <= max_command_yaw_rate [rad/s], scaled down together and flagged in
+  /// command_clamped. Infinity: the reach only.
+  double max_command_speed = std::numeric_limits<double>::infinity();
+  double max_command_yaw_rate = std::numeric_limits<double>::infinity();  ///< (see max_command_speed)
   double max_step_height = 0.5;      ///< commanded step heights are refused beyond this [m]
+  /// Height commands are clamped to [min, max] x nominal_height (the run log's command_clamped
+  /// says when): the legs' reach above, the trunk's clearance and the knees' torque below.
+  double min_height_fraction = 0.75;
+  double max_height_fraction = 1.08;  ///< (see min_height_fraction)
   /// Swing gains as joint impedances [N m/rad, N m s/rad]: pre-multiplied by the inverse of the
   /// leg's inertia block (Sec. 4.1, 5, Appendix A). False: acceleration gains as in Eq. 9.
   bool swing_impedance = true;
