@@ -15,7 +15,7 @@ if ! ldconfig -p | grep -q "libEGL_mesa.so.0" && command -v apt-get >/dev/null &
 fi
 
 # Lint (pyproject.toml's [tool.ruff]).
-ruff check src tests benchmarks
+ruff check src tests benchmarks scripts
 
 # The C++ core from plain CMake, as a C++ program on a robot uses it (no Python involved at run time).
 PREFIX=$(python -m cmeel cmake)

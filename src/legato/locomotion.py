@@ -90,7 +90,7 @@ def locomotion_parameters(profile: RobotProfile, **overrides) -> LocomotionParam
 
 def make_locomotion(robot: str | RobotProfile = "hyq", stack: str = "S1", backend: str = "activeset",
                     s1_weights=(1e6, 1e3), friction: float | None = None, **overrides) -> LocomotionController:
-    """A LocomotionController for a robot profile ("hyq", "anymal_c" or a profile path).
+    """A LocomotionController for a robot profile (a shipped robot: legato.available_robots(), or a profile path).
     `friction`: the friction coefficient of the cones (Eq. 10; default the profile's, 0.8): set
     it to the floor's, or lower, on a slippery floor."""
     kind = parse_stack_kind(str(stack))

@@ -95,7 +95,7 @@ def _parser() -> argparse.ArgumentParser:
     d.add_argument("--log", default="runs/demo.npz")
     d.set_defaults(func=run_cli.demo_command)
     r = sub.add_parser("run", help="closed-loop simulation: stand up, then walk on command")
-    r.add_argument("--robot", default="hyq", help="hyq, anymal_c or a profile .toml")
+    r.add_argument("--robot", default="hyq", help="hyq, anymal_c, go1, solo12 or a profile .toml (legato robot init makes one)")
     r.add_argument("--stack", default="S1", type=_stack, help="S1 (weighted) or S3 (strict priorities)")
     r.add_argument("--backend", default="activeset")
     r.add_argument("--gait", default=None, help="trot (default) or crawl, or a gait of the profile")
