@@ -49,7 +49,7 @@ void CommandShaper::shape_orientation(const Eigen::Vector3d& target, const Locom
 
 void CommandShaper::shape_height(double target, const LocomotionParameters& p) {
   const double lo = p.min_height_fraction * p.nominal_height, hi = p.max_height_fraction * p.nominal_height;
-  height_clamped_ = (target < lo || target > hi) ? kHeightClamped : 0;
+  height_clamped_ = (target < lo || target > hi) ? static_cast<unsigned>(kHeightClamped) : 0u;
   height_ = rate_limit(height_, std::clamp(target, lo, hi), p.height_rate * p.dt);
 }
 

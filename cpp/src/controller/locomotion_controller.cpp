@@ -80,18 +80,7 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
       tau_limit_(model_->joint_torque_limit()),
       kp_(Vector::Constant(n_, params_.stance_kp)),
       kd_(Vector::Constant(n_, params_.stance_kd)) {
-  const double weight = model_->total_mass() * model_->gravity();
-  if (!(params_.contact_threshold < weight)) {
-    throw InvalidParameterError("LocomotionParameters.contact_threshold must be below the robot's weight (" +
-                                std::to_string(weight) + " N): no foot could read a contact, got " +
-                                std::to_string(params_.contact_threshold));
-  }
-  if (!(params_.min_normal_force * nf_ < weight)) {
-    throw InvalidParameterError("LocomotionParameters.min_normal_force x " + std::to_string(nf_) +
-                                " feet must be below the robot's weight (" + std::to_string(weight) +
-                                " N): the QP would push the robot up, got " +
-                                std::to_string(params_.min_normal_force) + " N");
-  }
+  params_.validate_for_weight(model_->total_mass() * model_->gravity(), nf_);
   const double fmax = params_.max_normal_force;
   for (int i = 0; i < nf_; ++i) {
     contacts_->set_friction(i, friction);

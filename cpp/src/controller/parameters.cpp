@@ -105,6 +105,20 @@ void LocomotionParameters::validate(int n, int n_feet) const {
   detail::check_finite(terrain_rpy, "LocomotionParameters.terrain_rpy");
 }
 
+void LocomotionParameters::validate_for_weight(double weight, int n_feet) const {
+  if (!(contact_threshold < weight)) {
+    throw InvalidParameterError("LocomotionParameters.contact_threshold must be below the robot's weight (" +
+                                std::to_string(weight) + " N): no foot could read a contact, got " +
+                                std::to_string(contact_threshold));
+  }
+  if (!(min_normal_force * n_feet < weight)) {
+    throw InvalidParameterError("LocomotionParameters.min_normal_force x " + std::to_string(n_feet) +
+                                " feet must be below the robot's weight (" + std::to_string(weight) +
+                                " N): the QP would push the robot up, got " + std::to_string(min_normal_force) +
+                                " N");
+  }
+}
+
 LocomotionParameters LocomotionParameters::prepared(int n, int n_feet) const {
   LocomotionParameters p = *this;
   if (p.nominal_posture.size() == 0) p.nominal_posture = Vector::Zero(n);

@@ -156,6 +156,9 @@ struct LocomotionParameters {
   /// Throws InvalidParameterError naming the field, its domain and the value, for a model of
   /// n joints and n_feet feet.
   void validate(int n_joints, int n_feet) const;
+  /// Throws InvalidParameterError where the forces cannot work on a robot of this weight [N]:
+  /// the contact threshold, and min_normal_force x n_feet, must be below it.
+  void validate_for_weight(double weight, int n_feet) const;
   /// A checked copy with the defaults filled in (an empty nominal posture: the zero posture).
   LocomotionParameters prepared(int n_joints, int n_feet) const;
 };
