@@ -23,7 +23,7 @@ void bind_model(nb::module_& m) {
       .def_prop_ro("joint_position_upper", &RobotModel::joint_position_upper, nb::rv_policy::copy)
       .def_prop_ro("joint_torque_limit", &RobotModel::joint_torque_limit, nb::rv_policy::copy)
       .def_prop_ro("joint_velocity_limit", &RobotModel::joint_velocity_limit, nb::rv_policy::copy)
-      .def_prop_rw("armature", [](const RobotModel& r) -> Vector { return r.armature(); },
+      .def_prop_rw("armature", &RobotModel::armature,
                    [](RobotModel& r, const RefV& a) { r.set_armature(a); },
                    "Rotor inertia at each joint [kg m^2], added to M's diagonal")
       .def("set_joint_torque_limit", &RobotModel::set_joint_torque_limit, "limit"_a,

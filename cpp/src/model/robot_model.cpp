@@ -33,7 +33,6 @@ struct RobotModel::Impl {
   std::vector<std::string> joint_names;
   std::vector<std::string> foot_names;
   Vector lower, upper, effort, velocity;
-  Vector joint_armature;
   Vector a_zero;
   double mass = 0.0;
 };
@@ -91,7 +90,6 @@ static void build_checks(const pinocchio::Model& model, const std::vector<std::s
   impl.upper = model.upperPositionLimit.tail(n);
   impl.effort = model.effortLimit.tail(n);
   impl.velocity = model.velocityLimit.tail(n);
-  impl.joint_armature = model.armature.tail(n);
   impl.a_zero = Vector::Zero(model.nv);
   double mass = 0.0;
   for (const auto& inertia : model.inertias) mass += inertia.mass();
@@ -167,11 +165,10 @@ void RobotModel::set_armature(const Eigen::Ref<const Vector>& armature) {
     throw InvalidParameterError("RobotModel.armature must be >= 0 [kg m^2], got a negative entry");
   }
   impl_->model.armature.tail(n_joints()) = armature;
-  impl_->joint_armature = armature;
   updated_ = false;  // M changes: the next update() recomputes it
 }
 
-const Vector& RobotModel::armature() const { return impl_->joint_armature; }
+Vector RobotModel::armature() const { return impl_->model.armature.tail(n_joints()); }
 
 void RobotModel::set_joint_torque_limit(const Eigen::Ref<const Vector>& limit) {
   detail::check_vector(limit, n_joints(), "RobotModel.joint_torque_limit");

@@ -73,10 +73,11 @@ def find_feet(urdf: str | Path, srdf: str | Path | None = None) -> list[str]:
             link = ee.get("parent_link")
             if link and model.existFrame(link):
                 fid = model.getFrameId(link)
-                leaves = [f for f in _leaf_frames(model, model.frames[fid].parentJoint)
-                          if FOOT_NAME.search(model.frames[f].name)]
-                feet.append(link if fid not in {model.frames[f].parentFrame for f in range(len(model.frames))}
-                            or not leaves else model.frames[leaves[0]].name)
+                is_leaf = not any(model.frames[f].parentFrame == fid for f in range(len(model.frames)))
+                named = [f for f in _leaf_frames(model, model.frames[fid].parentJoint)
+                         if FOOT_NAME.search(model.frames[f].name)]
+                # A link with frames below it: the foot is the frame named like one beneath it.
+                feet.append(link if is_leaf or not named else model.frames[named[0]].name)
         if len(feet) != 4:  # the SRDF's leg groups: each one's last joint
             feet = []
             for group in root.findall("group"):

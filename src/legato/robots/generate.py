@@ -94,12 +94,11 @@ def _entries(entries: list[Entry]) -> list[str]:
 
 
 def _reference():
-    from legato.robots import load_profile
-    p = load_profile(REFERENCE_ROBOT)
-    q = Quadruped(p.urdf, p.feet)
-    index = {n: i for i, n in enumerate(p.joints)}
-    posture = np.array([p.nominal_posture[index[n]] for n in q.joint_names])
-    return p, q, posture
+    """The reference robot's profile (joints in its model's order), geometry and nominal posture."""
+    from legato.robots import load_robot
+
+    _, p = load_robot(REFERENCE_ROBOT, check=False)
+    return p, Quadruped(p.urdf, p.feet), p.nominal_posture
 
 
 def _knee_signs(robot: Quadruped, seed: np.ndarray | None) -> list[float]:
@@ -338,22 +337,24 @@ def generate_profile(urdf: str | Path, srdf: str | Path | None = None, name: str
     if placeholder:
         header.append(f"The URDF's effort limits ({eff.max():g} N m) look like placeholders (> 50 x weight x L); "
                       "set torque_limit to the actuators' own.")
+    from legato.robots.schema import locomotion_fields
+    d = locomotion_fields()
+    f_min = float(loco.get("min_normal_force", d["min_normal_force"]))
+    f_max = float(loco.get("max_normal_force", d["max_normal_force"]))
     loco_entries = [
         Entry("nominal_height", height - WALKING_CROUCH * robot.leg_length,
               f"[m] the nominal posture stands at {height:.3f} m; walking {WALKING_CROUCH} L lower, as {REFERENCE_ROBOT}"),
         Entry("contact_threshold", loco["contact_threshold"] * w,
               f"[N] {REFERENCE_ROBOT}'s {loco['contact_threshold']:g} N x the weight ratio "
               f"({loco['contact_threshold'] / ref_robot.weight:.3f} of the weight)"),
-        Entry("min_normal_force", ref_min(ref) * w, f"[N] {ref_min(ref):g} N x the weight ratio"),
-        Entry("max_normal_force", ref_max(ref) * w, f"[N] {ref_max(ref):g} N x the weight ratio"),
+        Entry("min_normal_force", f_min * w, f"[N] {f_min:g} N x the weight ratio"),
+        Entry("max_normal_force", f_max * w, f"[N] {f_max:g} N x the weight ratio"),
         Entry("step_height", loco["step_height"] * s, f"[m] {loco['step_height']:g} x s"),
         Entry("clik_gain", loco["clik_gain"] / rs, f"[1/s] {loco['clik_gain']:g} / sqrt(s)"),
         Entry("stand_up_time", loco["stand_up_time"] * rs, f"[s] {loco['stand_up_time']:g} x sqrt(s)"),
         Entry("idle_damping", True, "hold the lying robot with damping_kd before the stand-up (light legs splay "
               "flat unpowered: Solo-12 did)"),
     ]
-    from legato.robots.schema import locomotion_fields
-    d = locomotion_fields()
     for key, kind in (("max_stride", "length"), ("max_stance_lag", "length"), ("foothold_feedback_max", "length"),
                       ("max_height_correction", "length"), ("load_time", "time"), ("stand_down_time", "time"),
                       ("foothold_feedback_gain", "time"), ("height_rate", "speed"), ("height_estimate_rate", "speed"),
@@ -398,13 +399,3 @@ def generate_profile(urdf: str | Path, srdf: str | Path | None = None, name: str
         Entry("limb_radius", limb_radius, "[m] capsules for the links' meshes: 0.03 x s"),
     ]
     return GeneratedProfile(name=name, top=top, tables=tables, header=header)
-
-
-def ref_min(profile) -> float:
-    from legato.robots.schema import locomotion_fields
-    return float(profile.locomotion.get("min_normal_force", locomotion_fields()["min_normal_force"]))
-
-
-def ref_max(profile) -> float:
-    from legato.robots.schema import locomotion_fields
-    return float(profile.locomotion.get("max_normal_force", locomotion_fields()["max_normal_force"]))

@@ -57,7 +57,7 @@ class RobotModel {
   /// Rotor inertia reflected at each joint [kg m^2] (n values, >= 0), added to M's diagonal
   /// (Pinocchio's armature): URDFs do not carry it, a profile's [simulation] armature does.
   void set_armature(const Eigen::Ref<const Vector>& armature);
-  const Vector& armature() const;  ///< [kg m^2], n
+  Vector armature() const;  ///< [kg m^2], n (a copy: configuration, not per tick)
   /// Replaces the URDF's effort limits [N m] (n values, > 0): some URDFs carry placeholders.
   void set_joint_torque_limit(const Eigen::Ref<const Vector>& limit);
 
