@@ -49,6 +49,41 @@ void bind_qp(nb::module_& m) {
              return std::string("LevelResult(status=") + to_string(r.status) + ", iterations=" +
                     std::to_string(r.iterations) + ", cost=" + std::to_string(r.cost) + ")";
            });
+  // A back-end kept between solves (as in the cascade), for benchmarks that time it on
+  // recorded problems: the solve is timed in C++, without the Python call.
+  struct QpSolver {
+    std::unique_ptr<QpBackend> backend;
+    int n, n_eq, n_in;
+    double solve_us = 0.0;
+  };
+  nb::class_<QpSolver>(m, "QpSolver")
+      .def("__init__",
+           [](QpSolver* self, const std::string& backend, int n, int n_eq, int n_in, const QpSettings& settings) {
+             if (n <= 0 || n_eq < 0 || n_in < 0) {
+               throw DimensionError("QpSolver: n must be > 0 and n_eq, n_in >= 0, got n=" + std::to_string(n) +
+                                    ", n_eq=" + std::to_string(n_eq) + ", n_in=" + std::to_string(n_in));
+             }
+             new (self) QpSolver{make_qp_backend(backend, n, n_eq, n_in, settings), n, n_eq, n_in};
+           },
+           "backend"_a, "n"_a, "n_eq"_a, "n_in"_a, "settings"_a = QpSettings())
+      .def("solve",
+           [](QpSolver& s, const QpProblem& p) {
+             if (p.n() != s.n || p.n_eq() != s.n_eq || p.n_in() != s.n_in) {
+               throw DimensionError("QpSolver.solve: the solver is for n=" + std::to_string(s.n) + ", n_eq=" +
+                                    std::to_string(s.n_eq) + ", n_in=" + std::to_string(s.n_in) + ", got " +
+                                    "n=" + std::to_string(p.n()) + ", n_eq=" + std::to_string(p.n_eq()) +
+                                    ", n_in=" + std::to_string(p.n_in()));
+             }
+             Vector x = Vector::Zero(s.n);
+             const auto t0 = Clock::now();
+             const QpStatus status = s.backend->solve(p, x);
+             s.solve_us = us_since(t0);
+             return std::make_pair(status, x);
+           },
+           "problem"_a, "Solves a problem of this solver's size; returns (status, x).")
+      .def_prop_ro("solve_us", [](const QpSolver& s) { return s.solve_us; }, "the last solve's time [us], in C++")
+      .def_prop_ro("iterations", [](const QpSolver& s) { return s.backend->iterations(); })
+      .def_prop_ro("backend", [](const QpSolver& s) { return std::string(s.backend->name()); });
   m.def("available_qp_backends", &available_qp_backends);
   m.def(
       "solve_qp",

@@ -80,3 +80,68 @@ def test_solve_qp_checks_sizes():
     with pytest.raises(legato.DimensionError, match="solve_qp"):
         legato.solve_qp(np.eye(3), np.zeros(3), np.zeros((0, 3)), np.zeros(0), np.zeros((1, 2)),
                         np.zeros(1), np.zeros(1), np.zeros(3), np.zeros(3))
+
+
+@pytest.fixture(scope="module")
+def recorded_qps():
+    from legato.bench_qp import record_qps
+
+    return record_qps("hyq", ("S1", "S3"), n_cold=15, warm_duration=0.6, every=40)
+
+
+def test_wbc_qps_by_other_solvers(recorded_qps):
+    """`legato bench wbc --compare` on the controller's own QPs (cold and closed loop, every
+    level): Legato's back-end solves them all, within the constraints, at a cost no other solver
+    beats; DAQP solves (nearly) all of them too."""
+    from legato.bench_qp import compare_solvers
+
+    assert {(r.kind, r.stack) for r in recorded_qps} == {(k, s) for k in ("cold", "warm") for s in ("S1", "S3")}
+    rows = compare_solvers(recorded_qps, repeats=1)
+    for key, d in rows.items():
+        assert d["legato_fail"] == 0, key
+        assert d["legato_viol"] < 1e-7, key
+        assert len(d["daqp_gap"]) >= 0.9 * d["n_qps"], key
+        # relative cost above Legato's: never below it by more than rounding
+        assert min(d["daqp_gap"]) > -1e-8, key
+        if d["quadprog_gap"]:
+            assert min(d["quadprog_gap"]) > -1e-8, key
+        assert d["legato_cpp"] and np.median(d["legato_cpp"]) > 0.0
+
+
+def test_bench_qp_cpp_reads_the_dump(recorded_qps, tmp_path):
+    """The C++ comparison (Legato and eiquadprog) on the same QPs, when the C++ build is there."""
+    import pathlib
+    import subprocess
+
+    from legato.bench_qp import write_qps
+
+    exe = pathlib.Path(__file__).resolve().parents[1] / "_build" / "cpp" / "legato_bench_qp"
+    if not exe.exists():
+        pytest.skip("the C++ benchmarks are not built (scripts/test.sh builds them)")
+    path = tmp_path / "qps.bin"
+    write_qps(recorded_qps, path)
+    out = subprocess.run([str(exe), str(path), "1"], capture_output=True, text=True, check=True).stdout
+    lines = [ln for ln in out.splitlines() if " QPs: Legato " in ln]
+    assert len(lines) == 4
+    n = {ln.split(",")[0]: int(ln.split(", ")[1].split()[0]) for ln in lines}
+    expect = {}
+    for r in recorded_qps:
+        k = f"{r.kind} {r.stack}"
+        expect[k] = expect.get(k, 0) + 1
+    assert n == expect
+    assert all("(failed 0)" in ln for ln in lines)
+    truncated = tmp_path / "bad.bin"
+    truncated.write_bytes(path.read_bytes()[:-8])
+    bad = subprocess.run([str(exe), str(truncated)], capture_output=True, text=True)
+    assert bad.returncode == 1 and "truncated" in bad.stderr
+
+
+def test_qp_solver_checks_sizes(recorded_qps):
+    p = recorded_qps[0].problem
+    with pytest.raises(legato.DimensionError, match="n_eq"):
+        legato.QpSolver("activeset", p.g.size, p.b.size + 1, p.l.size).solve(p)
+    with pytest.raises(legato.DimensionError, match="n must be > 0"):
+        legato.QpSolver("activeset", 0, 0, 0)
+    s = legato.QpSolver("activeset", p.g.size, p.b.size, p.l.size)
+    status, x = s.solve(p)
+    assert status == QpStatus.SOLVED and s.solve_us > 0.0 and s.backend == "activeset"

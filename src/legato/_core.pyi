@@ -284,6 +284,22 @@ class LevelResult:
 
     def __repr__(self) -> str: ...
 
+class QpSolver:
+    def __init__(self, backend: str, n: int, n_eq: int, n_in: int, settings: QpSettings = ...) -> None: ...
+
+    def solve(self, problem: QpProblem) -> tuple[QpStatus, Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]]:
+        """Solves a problem of this solver's size; returns (status, x)."""
+
+    @property
+    def solve_us(self) -> float:
+        """the last solve's time [us], in C++"""
+
+    @property
+    def iterations(self) -> int: ...
+
+    @property
+    def backend(self) -> str: ...
+
 def available_qp_backends() -> list[str]: ...
 
 def solve_qp(H: numpy.typing.ArrayLike, g: numpy.typing.ArrayLike, A: numpy.typing.ArrayLike, b: numpy.typing.ArrayLike, C: numpy.typing.ArrayLike, l: numpy.typing.ArrayLike, u: numpy.typing.ArrayLike, lb: numpy.typing.ArrayLike, ub: numpy.typing.ArrayLike, backend: str = 'activeset', settings: QpSettings = ...) -> tuple[QpStatus, Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]]:

@@ -1,4 +1,5 @@
-"""WBC benchmark: time per tick for HyQ over randomized stance states (2, 3 and 4 feet)."""
+"""Benchmarks: the WBC tick, cold (random stance states, 2-4 feet) and warm (a closed-loop trot);
+the closed-loop real-time factor. (Other QP solvers on the same QPs: legato.bench_qp.)"""
 from __future__ import annotations
 
 import time
@@ -9,23 +10,32 @@ import legato
 from legato import TickStatus
 
 
-def bench_wbc(n_states: int = 3000, robot: str = "hyq", seed: int = 0, backend: str = "activeset") -> dict:
+def random_states(ctrl, n_states: int, seed: int = 0):
+    """`n_states` random states about the nominal posture, each with 2, 3 or 4 feet in stance:
+    (quat, omega, q, v, stance feet)."""
     rng = np.random.default_rng(seed)
+    q0 = ctrl.profile.nominal_posture
+    nf, nj = ctrl.model.n_feet, len(q0)
+    stances = [rng.permutation(nf)[: rng.integers(2, nf + 1)] for _ in range(n_states)]
+    for i in range(n_states):
+        quat = np.r_[0.05 * rng.standard_normal(3), 1.0]
+        omega = 0.2 * rng.standard_normal(3)
+        q = q0 + 0.05 * rng.standard_normal(nj)
+        v = 0.3 * rng.standard_normal(nj)
+        yield quat, omega, q, v, stances[i]
+
+
+def bench_wbc(n_states: int = 3000, robot: str = "hyq", seed: int = 0, backend: str = "activeset") -> dict:
+    """Cold ticks: random stance states (each unrelated to the one before)."""
     results = {}
     for stack in ("S1", "S3"):
         ctrl = legato.make_controller(robot, stack=stack, backend=backend)
-        q0 = ctrl.profile.nominal_posture
-        stances = [rng.permutation(4)[: rng.integers(2, 5)] for _ in range(n_states)]
         rows = []
         wbc = ctrl.wbc
         ok = clipped = 0
-        for i in range(n_states):
-            for f in range(4):
-                ctrl.contacts.set_stance(f, f in stances[i])
-            quat = np.r_[0.05 * rng.standard_normal(3), 1.0]
-            omega = 0.2 * rng.standard_normal(3)
-            q = q0 + 0.05 * rng.standard_normal(12)
-            v = 0.3 * rng.standard_normal(12)
+        for quat, omega, q, v, stance in random_states(ctrl, n_states, seed):
+            for f in range(ctrl.model.n_feet):
+                ctrl.contacts.set_stance(f, f in stance)
             t0 = time.perf_counter()
             status = wbc.update(quat, omega, q, v)
             t1 = time.perf_counter()
@@ -49,11 +59,43 @@ def print_bench(results: dict) -> None:
     for stack, r in results.items():
         tot, mod, bld, sol = r["total"], r["model"], r["build"], r["solve"]
         print(
-            f"{stack} [{r['backend']}] tick (from Python) median {tot[0]:.1f} us, p99 {tot[1]:.1f} us, max {tot[2]:.1f} us | "
+            f"{stack} [{r['backend']}] cold (random states) tick (from Python) median {tot[0]:.1f} us, p99 {tot[1]:.1f} us, max {tot[2]:.1f} us | "
             f"model median {mod[0]:.1f} us | tasks+QP build median {bld[0]:.1f} us | "
             f"QP solve median {sol[0]:.1f} us, p99 {sol[1]:.1f} us | {r['ok']}/{r['n']} ticks solved "
             f"({r['clipped']} with torques clipped to the limits)"
         )
+
+
+def bench_wbc_warm(robot: str = "hyq", stacks=("S1", "S3"), duration: float = 10.0, vx: float = 0.5,
+                   backend: str = "activeset") -> dict:
+    """Warm ticks: the locomotion controller in a closed-loop trot (MuJoCo in the loop), each tick
+    1 ms of motion after the one before. The split from the controller's own timers: model
+    (Pinocchio), walking pattern generator, WBC assembly (tasks and QP build) and QP solve."""
+    from legato.locomotion import make_locomotion
+    from legato.sim.runner import CommandSchedule, Simulation
+
+    results = {}
+    for stack in stacks:
+        sim = Simulation(robot, make_locomotion(robot, stack=stack, backend=backend))
+        res = sim.run(duration, CommandSchedule.constant("trot", vx=vx))
+        c = res.arrays["controller"]
+        col = res.columns["controller"].index
+        walk = res.t >= res.walk_start + 1.0  # at speed
+        tot, mod, wpg = (c[walk, col(k)] for k in ("time_total_us", "time_model_us", "time_wpg_us"))
+        wbc, sol = c[walk, col("time_wbc_us")], c[walk, col("time_qp_solve_us")]
+        pct = lambda v: np.percentile(v, [50, 99, 100])  # noqa: E731
+        results[stack] = dict(backend=backend, n=int(walk.sum()), fell=bool(res.summary["fell"]), total=pct(tot),
+                              model=pct(mod), wpg=pct(wpg), build=pct(wbc - sol), solve=pct(sol))
+    return results
+
+
+def print_bench_warm(results: dict) -> None:
+    for stack, r in results.items():
+        tot, mod, wpg, bld, sol = r["total"], r["model"], r["wpg"], r["build"], r["solve"]
+        print(f"{stack} [{r['backend']}] warm (closed-loop trot, C++ timers, {r['n']} ticks"
+              f"{', FELL' if r['fell'] else ''}): controller tick median {tot[0]:.1f} us, p99 {tot[1]:.1f} us | "
+              f"model {mod[0]:.1f} | WPG {wpg[0]:.1f} | WBC assembly {bld[0]:.1f} | QP solve {sol[0]:.1f} "
+              f"(p99 {sol[1]:.1f}); WBC tick without the WPG {tot[0] - wpg[0]:.1f} us")
 
 
 def bench_loop(robot: str = "hyq", duration: float = 20.0, stacks=("S1", "S3"), repeats: int = 3,

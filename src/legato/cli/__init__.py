@@ -7,7 +7,7 @@
     legato robot init URDF [--srdf SRDF] -o PROFILE.toml    a profile generated from a URDF
     legato robot check PROFILE.toml  the profile's schema and physical checks
     legato wbc-demo                  one whole-body solve per stack on HyQ standing
-    legato bench wbc|loop            benchmarks (medians and percentiles)
+    legato bench wbc|loop [--compare] benchmarks (medians and percentiles)
     legato cmake-prefix              CMAKE_PREFIX_PATH for a C++ program using this installation
 """
 from __future__ import annotations
@@ -168,7 +168,11 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--robot", default="hyq")
     b.add_argument("--backend", nargs="+", default=["activeset"],
                    help="QP back-ends to time, one after the other in this run (e.g. activeset proxqp)")
-    b.add_argument("--duration", type=float, default=20.0, help="loop: walking time per run [s]")
+    b.add_argument("--duration", type=float, default=10.0,
+                   help="walking time per run [s] (loop: each timed run; wbc: the warm closed-loop trot)")
+    b.add_argument("--compare", action="store_true",
+                   help="wbc: the same QPs (every level, cold and warm) solved by DAQP and quadprog too")
+    b.add_argument("--dump", metavar="FILE", help="wbc: write those QPs for the C++ legato_bench_qp (eiquadprog)")
     b.add_argument("--stacks", nargs="+", default=["S1", "S3"])
     b.add_argument("--repeats", type=int, default=3)
     b.set_defaults(func=tools.bench_command)

@@ -28,10 +28,20 @@ def wbc_demo_command(args) -> int:
 
 def bench_command(args) -> int:
     if args.what == "wbc":
-        from legato.bench import bench_wbc, print_bench
+        from legato.bench import bench_wbc, bench_wbc_warm, print_bench, print_bench_warm
 
         for backend in args.backend:
             print_bench(bench_wbc(args.states, robot=args.robot, backend=backend))
+            print_bench_warm(bench_wbc_warm(args.robot, args.stacks, args.duration, backend=backend))
+        if args.compare or args.dump:
+            from legato.bench_qp import compare_solvers, print_comparison, record_qps, write_qps
+
+            qps = record_qps(args.robot, args.stacks, n_cold=min(args.states, 300))
+            if args.dump:
+                write_qps(qps, args.dump)
+                print(f"{len(qps)} QPs written to {args.dump} (legato_bench_qp {args.dump}: Legato and eiquadprog in C++)")
+            if args.compare:
+                print_comparison(compare_solvers(qps))
         return 0
     from legato.bench import bench_loop
 
