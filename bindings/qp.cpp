@@ -27,6 +27,7 @@ void bind_qp(nb::module_& m) {
       .def_rw("regularization", &HqpSettings::regularization)
       .def_rw("force_regularization", &HqpSettings::force_regularization)
       .def_rw("backend", &HqpSettings::backend)
+      .def_rw("incremental_elimination", &HqpSettings::incremental_elimination)
       .def_rw("qp", &HqpSettings::qp)
       .def("__repr__", [](const HqpSettings& s) {
              return "HqpSettings(backend='" + s.backend + "', regularization=" + std::to_string(s.regularization) +

@@ -62,11 +62,32 @@ def qp_by_daqp(problem):
     H, g = np.array(problem.H), np.array(problem.g)
     C, l, u = np.array(problem.C), np.array(problem.l), np.array(problem.u)
     G = np.vstack([C, -C])
-    h = np.r_[u, -l]
+    # The inequalities widened by 1e-9: a lower level's feasible set can be a degenerate vertex
+    # (inequalities active above, held there by Eq. 13), which DAQP may then call infeasible.
+    h = np.r_[u, -l] + 1e-9
     keep = np.abs(h) < legato.NO_BOUND
     lb = np.array(problem.lb)
     ub = np.array(problem.ub)
-    return qpsolvers.solve_qp(H, g, G[keep], h[keep], np.array(problem.A), np.array(problem.b), lb, ub, solver="daqp")
+    free = lb < ub
+    lb[free] -= 1e-9
+    ub[free] += 1e-9
+    A, b = independent_rows(np.array(problem.A), np.array(problem.b))
+    return qpsolvers.solve_qp(H, g, G[keep], h[keep], A, b, lb, ub, solver="daqp")
+
+
+def independent_rows(A, b, tol=1e-9):
+    """A row basis of A x = b (a pivoted QR of A^T): the cascade stacks redundant rows (a swing
+    foot's zero contact rows, Eq. 13's rows of the levels above), which a dual active-set
+    solver such as DAQP may refuse when their right-hand sides agree only to rounding."""
+    import scipy.linalg
+
+    if A.shape[0] == 0:
+        return A, b
+    _, R, piv = scipy.linalg.qr(A.T, mode="economic", pivoting=True)
+    d = np.abs(np.diag(R))
+    rank = int(np.sum(d > tol * max(1.0, d.max())))
+    keep = np.sort(piv[:rank])
+    return A[keep], b[keep]
 
 
 @pytest.mark.parametrize("backend", ["activeset", "proxqp"])
@@ -340,3 +361,28 @@ def test_qpoases_backend_agrees_with_proxqp():
     b.contacts.set_stance(2, False)
     assert stand(a) == TickStatus.OK and stand(b) == TickStatus.OK
     np.testing.assert_allclose(a.wbc.torques, b.wbc.torques, atol=1e-2)
+
+
+def test_incremental_elimination_solves_the_same_cascade():
+    """S3's levels take the elimination of the level above (HqpSettings.incremental_elimination,
+    the default) and find the solutions of the elimination of every stacked row from scratch."""
+    from legato.bench import random_states
+
+    a = legato.make_controller("hyq", stack="S3")
+    b = legato.make_controller("hyq", stack="S3", incremental_elimination=False)
+    assert a.wbc.n_levels == 3
+    worst, checked = 0.0, 0
+    for quat, omega, q, v, stance in random_states(a, 300, seed=11):
+        for c in (a, b):
+            for f in range(4):
+                c.contacts.set_stance(f, f in stance)
+        sa, sb = a.wbc.update(quat, omega, q, v), b.wbc.update(quat, omega, q, v)
+        assert sa == sb
+        if sa not in SOLVED:
+            continue
+        for k in range(3):
+            xa, xb = np.array(a.wbc.level_solution(k)), np.array(b.wbc.level_solution(k))
+            worst = max(worst, np.abs(xa - xb).max() / (1.0 + np.abs(xb).max()))
+        checked += 1
+    assert checked >= 290
+    assert worst < 1e-8

@@ -69,6 +69,7 @@ def make_controller(
     regularization: float = 1e-6,
     force_regularization: float = 1e-6,
     s1_weights: S1Weights | tuple | None = None,
+    incremental_elimination: bool = True,
 ) -> Controller:
     """A ready whole-body controller for a robot profile with stack "S1" or "S3": the profile's
     friction, stance gains, nominal posture, orientation gains and joint acceleration bound."""
@@ -85,5 +86,6 @@ def make_controller(
     settings.backend = backend
     settings.regularization = regularization
     settings.force_regularization = force_regularization
+    settings.incremental_elimination = bool(incremental_elimination)
     wbc = WholeBodyController(model, contacts, tasks.stack(kind.name, _weights(s1_weights)), settings)
     return Controller(model, profile, contacts, tasks, wbc)

@@ -56,13 +56,29 @@ ActiveSetBackend::ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& 
       u_(Vector::Zero(n + 1)),
       tmp_(Vector::Zero(n)),
       active_(n + 1, -1),
-      is_active_(m_max_, 0) {
+      is_active_(m_max_, 0),
+      M_(Matrix::Zero(n_eq, n)),
+      Kp_(Matrix::Zero(n, n)),
+      cm_(Vector::Zero(n_eq)),
+      pc_(n, 0) {
   lu_.setThreshold(1e-10);
+}
+
+bool ActiveSetBackend::chain_after(const QpBackend* prev, int shared_rows) {
+  const auto* p = dynamic_cast<const ActiveSetBackend*>(prev);
+  if (p == nullptr || p->n_ != n_ || shared_rows != p->n_eq_ || shared_rows > n_eq_) {
+    prev_ = nullptr;
+    shared_rows_ = 0;
+    return false;
+  }
+  prev_ = p;
+  shared_rows_ = shared_rows;
+  return true;
 }
 
 QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
   iterations_ = 0;
-  if (!eliminate_equalities(p)) return QpStatus::PrimalInfeasible;
+  if (!(prev_ != nullptr ? eliminate_incremental(p) : eliminate_equalities(p))) return QpStatus::PrimalInfeasible;
   const int nz = nz_;
   const auto Z = Z_.leftCols(nz);
   const int r = rank_;
@@ -246,6 +262,111 @@ bool ActiveSetBackend::eliminate_equalities(const QpProblem& p) {
       nonbasic_[nz_++] = j;
     }
   }
+  return true;
+}
+
+bool ActiveSetBackend::eliminate_incremental(const QpProblem& p) {
+  const ActiveSetBackend& q = *prev_;
+  for (int i = 0; i < n_; ++i) fixed_[i] = p.lb[i] == p.ub[i];
+  const int r = n_eq_ - shared_rows_, nz0 = q.nz_, r0 = q.rank_;
+  // M = R_N0 - R_B0 K0 and c = b_R - R xp0 (R's fixed columns meet zero rows of Z0).
+  double scale = 1.0;
+  for (int i = 0; i < r; ++i) {
+    const auto row = p.A.row(shared_rows_ + i);
+    auto m = M_.row(i);
+    for (int j = 0; j < nz0; ++j) m[j] = row[q.nonbasic_[j]];
+    for (int b = 0; b < r0; ++b) {
+      const double a = row[q.basic_[b]];
+      if (a != 0.0) m.head(nz0) -= a * q.K_.row(b).head(nz0);
+    }
+    cm_[i] = p.b[shared_rows_ + i] - row.dot(q.xp_);
+    scale = std::max(scale, std::abs(p.b[shared_rows_ + i]));
+  }
+  // Full-pivoting LU of M in place: P M Q = L U; stops at the first pivot below 1e-10 x the first.
+  for (int j = 0; j < nz0; ++j) pc_[j] = j;
+  int rank = 0;
+  double first = 0.0;
+  const int kmax = std::min(r, nz0);
+  for (int k = 0; k < kmax; ++k) {
+    int bi = k, bj = k;
+    double best = -1.0;
+    for (int i = k; i < r; ++i) {
+      for (int j = k; j < nz0; ++j) {
+        const double a = std::abs(M_(i, j));
+        if (a > best) {
+          best = a;
+          bi = i;
+          bj = j;
+        }
+      }
+    }
+    if (k == 0) first = best;
+    if (!(best > 1e-10 * first) || best == 0.0) break;
+    if (bi != k) {
+      M_.row(k).head(nz0).swap(M_.row(bi).head(nz0));
+      std::swap(cm_[k], cm_[bi]);
+    }
+    if (bj != k) {
+      M_.col(k).head(r).swap(M_.col(bj).head(r));
+      std::swap(pc_[k], pc_[bj]);
+    }
+    const double piv = M_(k, k);
+    for (int i = k + 1; i < r; ++i) {
+      const double l = M_(i, k) / piv;
+      M_(i, k) = l;
+      if (l != 0.0) {
+        for (int j = k + 1; j < nz0; ++j) M_(i, j) -= l * M_(k, j);
+        cm_[i] -= l * cm_[k];
+      }
+    }
+    ++rank;
+  }
+  // Rows beyond the rank must be consistent (a swing foot's zero rows, a repeated task row).
+  for (int i = rank; i < r; ++i) {
+    if (std::abs(cm_[i]) > 1e-7 * scale) return false;
+  }
+  // y_B' = U11^-1 c_1 (y_N' = 0), then K' = U11^-1 U12, column by column.
+  for (int i = rank - 1; i >= 0; --i) {
+    double s = cm_[i];
+    for (int k = i + 1; k < rank; ++k) s -= M_(i, k) * w_[k];
+    w_[i] = s / M_(i, i);
+  }
+  xp_ = q.xp_;  // xp = xp0 + Z0 y_p
+  for (int b = 0; b < rank; ++b) {
+    const int yj = pc_[b];
+    const double yb = w_[b];
+    xp_[q.nonbasic_[yj]] += yb;
+    for (int i = 0; i < r0; ++i) xp_[q.basic_[i]] -= q.K_(i, yj) * yb;
+  }
+  const int nz = nz0 - rank;
+  for (int jj = 0; jj < nz; ++jj) {
+    for (int i = rank - 1; i >= 0; --i) {
+      double s = M_(i, rank + jj);
+      for (int k = i + 1; k < rank; ++k) s -= M_(i, k) * Kp_(k, jj);
+      Kp_(i, jj) = s / M_(i, i);
+    }
+  }
+  // Compose: B = B0 + B', N = N' (in the order of Q); K = [K0_N' - K0_B' K'; K'].
+  rank_ = r0 + rank;
+  for (int i = 0; i < r0; ++i) basic_[i] = q.basic_[i];
+  for (int b = 0; b < rank; ++b) basic_[r0 + b] = q.nonbasic_[pc_[b]];
+  for (int i = 0; i < n_; ++i) yidx_[i] = -1;
+  for (int jj = 0; jj < nz; ++jj) {
+    const int yj = pc_[rank + jj];
+    nonbasic_[jj] = q.nonbasic_[yj];
+    yidx_[nonbasic_[jj]] = jj;
+    for (int i = 0; i < r0; ++i) {
+      double s = q.K_(i, yj);
+      for (int b = 0; b < rank; ++b) s -= q.K_(i, pc_[b]) * Kp_(b, jj);
+      K_(i, jj) = s;
+    }
+    for (int b = 0; b < rank; ++b) K_(r0 + b, jj) = Kp_(b, jj);
+    auto z = Z_.col(jj);
+    z.setZero();
+    z[nonbasic_[jj]] = 1.0;
+    for (int i = 0; i < rank_; ++i) z[basic_[i]] = -K_(i, jj);
+  }
+  nz_ = nz;
   return true;
 }
 

@@ -35,6 +35,7 @@ class ActiveSetBackend final : public QpBackend {
   void reset() override {}
   bool needs_hessian() const override { return false; }
   QpStatus solve(const QpProblem& p, Eigen::Ref<Vector> x) override;
+  bool chain_after(const QpBackend* prev, int shared_rows) override;
 
  private:
   // active_set.cpp: the equality elimination and the reduced cost.
@@ -52,6 +53,11 @@ class ActiveSetBackend final : public QpBackend {
   // non-basic ones x_N parametrize the rest: x_B = U11^-1 (c - U12 x_N), so
   // Z = [-U11^-1 U12; I] on (B, N). Cheaper than an orthonormal basis, and as good for a QP.
   bool eliminate_equalities(const QpProblem& p);
+  // The same, from prev_'s elimination of the first shared_rows_ rows (its last problem's):
+  // x = xp0 + Z0 y, and the new rows R x = b_R become M y = c with M = R Z0 = R_N0 - R_B0 K0,
+  // c = b_R - R xp0, of which a full-pivoting LU (in place, no allocation) picks basic
+  // coordinates among y: the composition keeps Z's form [-K; I] on (B0 + B', N').
+  bool eliminate_incremental(const QpProblem& p);
   // active_set_dual.cpp: the reduced problem's one-sided rows and the dual method.
   // Row i of C, two-sided, as one-sided rows in y.
   void add_row(int i, double lo, double hi);
@@ -109,6 +115,11 @@ class ActiveSetBackend final : public QpBackend {
   Vector bn_, y_, d_, zdir_, r_, u_, tmp_;
   std::vector<int> active_;
   std::vector<char> is_active_;
+  const ActiveSetBackend* prev_ = nullptr;
+  int shared_rows_ = 0;
+  Matrix M_, Kp_;  // eliminate_incremental: M (new rows x nz0), then its LU; K' (rank' x nz')
+  Vector cm_;
+  std::vector<int> pc_;  // its column permutation
   int nz_ = 0, rank_ = 0, m_ = 0, mu_ = 0, iterations_ = 0;
   bool infeasible_rows_ = false;
 };

@@ -52,6 +52,14 @@ HierarchicalQp::HierarchicalQp(const VariableLayout& layout, Stack stack, const 
     residuals_.emplace_back(Vector::Zero(rows));
     prior_rows += rows;
   }
+  chain_levels();
+}
+
+void HierarchicalQp::chain_levels() {
+  for (int k = 0; k < n_levels(); ++k) {
+    const bool chain = settings_.incremental_elimination && k > 0;
+    backends_[k]->chain_after(chain ? backends_[k - 1].get() : nullptr, problems_[k - (k > 0)].n_eq());
+  }
 }
 
 void HierarchicalQp::reset_warm_start() {
@@ -65,6 +73,7 @@ void HierarchicalQp::set_backend(int k, std::unique_ptr<QpBackend> backend) {
   }
   if (!backend) throw InvalidParameterError("a QP back-end cannot be null");
   backends_[k] = std::move(backend);
+  chain_levels();
 }
 
 void HierarchicalQp::build_common() {

@@ -23,6 +23,12 @@ class QpBackend {
   virtual void reset() = 0;
   /// Whether solve() reads H and g; false for a back-end that works from F, f and reg.
   virtual bool needs_hessian() const { return true; }
+  /// A cascade's level after `prev` (HierarchicalQp, S3): this back-end's problems start with
+  /// the `shared_rows` equality rows of the problem `prev` solved just before, with the same
+  /// bounds, so their elimination can be taken from `prev` and only the new rows eliminated.
+  /// Returns whether the back-end uses it (false: it solves every problem from scratch).
+  /// nullptr unchains.
+  virtual bool chain_after(const QpBackend* /*prev*/, int /*shared_rows*/) { return false; }
 };
 
 /// "activeset", "proxqp" or "qpoases"; throws InvalidParameterError for another name or a

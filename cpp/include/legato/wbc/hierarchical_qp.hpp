@@ -17,6 +17,9 @@ struct HqpSettings {
   double regularization = 1e-6;        ///< eta on qdd (Eq. 13 second term, Table 2)
   double force_regularization = 1e-6;  ///< eta on F, mandatory (> 0)
   std::string backend = "activeset";   ///< "activeset" (Legato's own), "proxqp" or "qpoases"
+  /// S3: each level takes the equality elimination of the level above and eliminates only its
+  /// new rows (Eq. 13's A_j x = A_j x*_j), instead of all the stacked rows again (activeset).
+  bool incremental_elimination = true;
   QpSettings qp;
 };
 
@@ -72,6 +75,7 @@ class HierarchicalQp {
   mutable std::vector<QpProblem> problems_;
   mutable std::vector<char> hessian_formed_;
   std::vector<std::unique_ptr<QpBackend>> backends_;
+  void chain_levels();  // each level's back-end after the one above (incremental_elimination)
   std::vector<LevelResult> results_;
   std::vector<Vector> solutions_, residuals_;
   double build_us_ = 0.0, solve_us_ = 0.0;
