@@ -1,7 +1,6 @@
 // Legato's active-set back-end, part 1: construction, the solve's outline, the elimination of
 // the equalities and the reduced cost (the dual method is in active_set_dual.cpp).
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <cmath>
 
 #include "active_set.hpp"
@@ -16,10 +15,6 @@ ActiveSetBackend::ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& 
       n_in_(n_in),
       m_max_(2 * (n_in + n)),
       settings_(s),
-      Af_(RowMatrix::Zero(n_eq, n)),
-      beq_(Vector::Zero(n_eq)),
-      c_(Vector::Zero(n_eq)),
-      lu_(n_eq, n),
       Z_(Matrix::Zero(n, n)),
       xfix_(Vector::Zero(n)),
       slack_(Vector::Zero(2 * (n_in + n))),
@@ -60,8 +55,8 @@ ActiveSetBackend::ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& 
       M_(Matrix::Zero(n_eq, n)),
       Kp_(Matrix::Zero(n, n)),
       cm_(Vector::Zero(n_eq)),
-      pc_(n, 0) {
-  lu_.setThreshold(1e-10);
+      pc_(n, 0),
+      free_(n, 0) {
 }
 
 bool ActiveSetBackend::chain_after(const QpBackend* prev, int shared_rows) {
@@ -78,7 +73,7 @@ bool ActiveSetBackend::chain_after(const QpBackend* prev, int shared_rows) {
 
 QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
   iterations_ = 0;
-  if (!(prev_ != nullptr ? eliminate_incremental(p) : eliminate_equalities(p))) return QpStatus::PrimalInfeasible;
+  if (!eliminate_incremental(p)) return QpStatus::PrimalInfeasible;
   const int nz = nz_;
   const auto Z = Z_.leftCols(nz);
   const int r = rank_;
@@ -184,103 +179,36 @@ void ActiveSetBackend::reduce_gradient() {
   }
 }
 
-// x = x_p + Z y spans the solutions of A x = b with the fixed variables (lb = ub) at their
-// value. A full-pivoting LU of the equality rows picks `rank` basic variables x_B; the free
-// non-basic ones x_N parametrize the rest: x_B = U11^-1 (c - U12 x_N), so
-// Z = [-U11^-1 U12; I] on (B, N). Cheaper than an orthonormal basis, and as good for a QP.
-bool ActiveSetBackend::eliminate_equalities(const QpProblem& p) {
+bool ActiveSetBackend::eliminate_incremental(const QpProblem& p) {
   for (int i = 0; i < n_; ++i) fixed_[i] = p.lb[i] == p.ub[i];
-  for (int i = 0; i < n_; ++i) yidx_[i] = -1;
-  for (int i = 0; i < n_; ++i) xfix_[i] = fixed_[i] ? p.lb[i] : 0.0;
-  int rank = 0;
-  if (n_eq_ > 0) {
-    // Equalities on the free variables: A_f x_f = b - A x_fix (fixed columns zeroed, so the
-    // matrix keeps its size and Eigen reallocates nothing).
-    beq_ = p.b;
-    beq_.noalias() -= p.A * xfix_;
-    Af_ = p.A;
-    for (int i = 0; i < n_; ++i) {
-      if (fixed_[i]) Af_.col(i).setZero();
-    }
-    double scale = 1.0;
-    for (int i = 0; i < n_eq_; ++i) scale = std::max(scale, std::abs(beq_[i]));
-    lu_.compute(Af_);
-    rank = static_cast<int>(lu_.rank());
-    const auto& LU = lu_.matrixLU();
-    const auto& rowp = lu_.permutationP().indices();
-    const auto& colq = lu_.permutationQ().indices();
-    // c = L^-1 P b (L unit lower triangular): P A Q = L U.
-    for (int i = 0; i < n_eq_; ++i) c_[rowp[i]] = beq_[i];
-    for (int i = 0; i < n_eq_; ++i) {
-      const int kmax = std::min(i, static_cast<int>(LU.cols()));
-      for (int k = 0; k < kmax; ++k) c_[i] -= LU(i, k) * c_[k];
-    }
-    for (int i = rank; i < n_eq_; ++i) {
-      if (std::abs(c_[i]) > 1e-7 * scale) return false;  // inconsistent equalities
-    }
-    // x_B = U11^-1 c_1 (back substitution), the particular solution with x_N = 0.
-    for (int i = rank - 1; i >= 0; --i) {
-      double s = c_[i];
-      for (int k = i + 1; k < rank; ++k) s -= LU(i, k) * w_[k];
-      w_[i] = s / LU(i, i);
-    }
-    xp_ = xfix_;
-    for (int i = 0; i < rank; ++i) xp_[colq[i]] += w_[i];
-    // Z: one column per free non-basic variable j: e_j - sum_B (U11^-1 U12[:, j]).
-    rank_ = rank;
-    for (int i = 0; i < rank; ++i) basic_[i] = colq[i];
-    nz_ = 0;
-    for (int jj = rank; jj < n_; ++jj) {
-      const int j = colq[jj];
-      if (fixed_[j]) continue;
-      auto z = Z_.col(nz_);
-      z.setZero();
-      z[j] = 1.0;
-      for (int i = rank - 1; i >= 0; --i) {
-        double s = LU(i, jj);
-        for (int k = i + 1; k < rank; ++k) s -= LU(i, k) * w_[k];
-        w_[i] = s / LU(i, i);
-      }
-      for (int i = 0; i < rank; ++i) {
-        z[colq[i]] = -w_[i];
-        K_(i, nz_) = w_[i];
-      }
-      nonbasic_[nz_] = j;
-      yidx_[j] = nz_;
-      ++nz_;
-    }
-  } else {
-    xp_ = xfix_;
-    rank_ = 0;
-    nz_ = 0;
-    for (int j = 0; j < n_; ++j) {
-      if (fixed_[j]) continue;
-      auto z = Z_.col(nz_);
-      z.setZero();
-      z[j] = 1.0;
-      yidx_[j] = nz_;
-      nonbasic_[nz_++] = j;
-    }
+  if (prev_ != nullptr) {
+    const ActiveSetBackend& q = *prev_;
+    return eliminate_rows(p, shared_rows_, q.nz_, q.rank_, q.nonbasic_.data(), q.basic_.data(), q.K_, q.xp_);
   }
-  return true;
+  // From scratch: x0 = the fixed values, Z0 the identity on the free variables.
+  int nf = 0;
+  for (int i = 0; i < n_; ++i) {
+    xfix_[i] = fixed_[i] ? p.lb[i] : 0.0;
+    if (!fixed_[i]) free_[nf++] = i;
+  }
+  return eliminate_rows(p, 0, nf, 0, free_.data(), basic_.data(), K_, xfix_);
 }
 
-bool ActiveSetBackend::eliminate_incremental(const QpProblem& p) {
-  const ActiveSetBackend& q = *prev_;
-  for (int i = 0; i < n_; ++i) fixed_[i] = p.lb[i] == p.ub[i];
-  const int r = n_eq_ - shared_rows_, nz0 = q.nz_, r0 = q.rank_;
+bool ActiveSetBackend::eliminate_rows(const QpProblem& p, int row0, int nz0, int r0, const int* nonbasic0,
+                                      const int* basic0, const Matrix& K0, const Vector& xp0) {
+  const int r = n_eq_ - row0;
   // M = R_N0 - R_B0 K0 and c = b_R - R xp0 (R's fixed columns meet zero rows of Z0).
   double scale = 1.0;
   for (int i = 0; i < r; ++i) {
-    const auto row = p.A.row(shared_rows_ + i);
+    const auto row = p.A.row(row0 + i);
     auto m = M_.row(i);
-    for (int j = 0; j < nz0; ++j) m[j] = row[q.nonbasic_[j]];
+    for (int j = 0; j < nz0; ++j) m[j] = row[nonbasic0[j]];
     for (int b = 0; b < r0; ++b) {
-      const double a = row[q.basic_[b]];
-      if (a != 0.0) m.head(nz0) -= a * q.K_.row(b).head(nz0);
+      const double a = row[basic0[b]];
+      if (a != 0.0) m.head(nz0) -= a * K0.row(b).head(nz0);
     }
-    cm_[i] = p.b[shared_rows_ + i] - row.dot(q.xp_);
-    scale = std::max(scale, std::abs(p.b[shared_rows_ + i]));
+    cm_[i] = p.b[row0 + i] - row.dot(xp0);
+    scale = std::max(scale, std::abs(p.b[row0 + i]));
   }
   // Full-pivoting LU of M in place: P M Q = L U; stops at the first pivot below 1e-10 x the first.
   for (int j = 0; j < nz0; ++j) pc_[j] = j;
@@ -331,12 +259,12 @@ bool ActiveSetBackend::eliminate_incremental(const QpProblem& p) {
     for (int k = i + 1; k < rank; ++k) s -= M_(i, k) * w_[k];
     w_[i] = s / M_(i, i);
   }
-  xp_ = q.xp_;  // xp = xp0 + Z0 y_p
+  xp_ = xp0;  // xp = xp0 + Z0 y_p
   for (int b = 0; b < rank; ++b) {
     const int yj = pc_[b];
     const double yb = w_[b];
-    xp_[q.nonbasic_[yj]] += yb;
-    for (int i = 0; i < r0; ++i) xp_[q.basic_[i]] -= q.K_(i, yj) * yb;
+    xp_[nonbasic0[yj]] += yb;
+    for (int i = 0; i < r0; ++i) xp_[basic0[i]] -= K0(i, yj) * yb;
   }
   const int nz = nz0 - rank;
   for (int jj = 0; jj < nz; ++jj) {
@@ -348,16 +276,16 @@ bool ActiveSetBackend::eliminate_incremental(const QpProblem& p) {
   }
   // Compose: B = B0 + B', N = N' (in the order of Q); K = [K0_N' - K0_B' K'; K'].
   rank_ = r0 + rank;
-  for (int i = 0; i < r0; ++i) basic_[i] = q.basic_[i];
-  for (int b = 0; b < rank; ++b) basic_[r0 + b] = q.nonbasic_[pc_[b]];
+  for (int i = 0; i < r0; ++i) basic_[i] = basic0[i];
+  for (int b = 0; b < rank; ++b) basic_[r0 + b] = nonbasic0[pc_[b]];
   for (int i = 0; i < n_; ++i) yidx_[i] = -1;
   for (int jj = 0; jj < nz; ++jj) {
     const int yj = pc_[rank + jj];
-    nonbasic_[jj] = q.nonbasic_[yj];
+    nonbasic_[jj] = nonbasic0[yj];
     yidx_[nonbasic_[jj]] = jj;
     for (int i = 0; i < r0; ++i) {
-      double s = q.K_(i, yj);
-      for (int b = 0; b < rank; ++b) s -= q.K_(i, pc_[b]) * Kp_(b, jj);
+      double s = K0(i, yj);
+      for (int b = 0; b < rank; ++b) s -= K0(i, pc_[b]) * Kp_(b, jj);
       K_(i, jj) = s;
     }
     for (int b = 0; b < rank; ++b) K_(r0 + b, jj) = Kp_(b, jj);

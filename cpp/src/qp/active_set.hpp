@@ -6,7 +6,8 @@
 // 1. Equalities are eliminated: fixed variables (lb = ub) by index, the rest by a full-pivoting
 //    LU that picks basic variables, x = x_p + Z y with Z = [-U11^-1 U12; I] on (basic,
 //    non-basic). Redundant rows, such as a swing foot's zero contact rows, are allowed when
-//    consistent.
+//    consistent. A level of a cascade (chain_after) starts from the elimination of the level
+//    above and eliminates only its new rows, on the reduced coordinates.
 // 2. The reduced problem  min 1/2 y^T (Z^T H Z) y + (Z^T (H x_p + g))^T y  s.t. one-sided rows
 //    n_i^T y >= b_i  is solved by the dual active-set method of Goldfarb and Idnani (1983): it
 //    starts at the unconstrained minimum and adds the most violated constraint at a time, keeping
@@ -19,7 +20,6 @@
 // Internal header: the class is made by make_qp_backend("activeset", ...).
 #pragma once
 
-#include <Eigen/LU>
 #include <cmath>
 #include <vector>
 
@@ -48,16 +48,15 @@ class ActiveSetBackend final : public QpBackend {
   void reduced_cost_least_squares(const QpProblem& p);
   // a = Z^T tmp = tmp_N - K^T tmp_B.
   void reduce_gradient();
-  // x = x_p + Z y spans the solutions of A x = b with the fixed variables (lb = ub) at their
-  // value. A full-pivoting LU of the equality rows picks `rank` basic variables x_B; the free
-  // non-basic ones x_N parametrize the rest: x_B = U11^-1 (c - U12 x_N), so
-  // Z = [-U11^-1 U12; I] on (B, N). Cheaper than an orthonormal basis, and as good for a QP.
-  bool eliminate_equalities(const QpProblem& p);
   // The same, from prev_'s elimination of the first shared_rows_ rows (its last problem's):
   // x = xp0 + Z0 y, and the new rows R x = b_R become M y = c with M = R Z0 = R_N0 - R_B0 K0,
   // c = b_R - R xp0, of which a full-pivoting LU (in place, no allocation) picks basic
   // coordinates among y: the composition keeps Z's form [-K; I] on (B0 + B', N').
   bool eliminate_incremental(const QpProblem& p);
+  // Eliminates rows [row0, n_eq) of p.A x = p.b on x = xp0 + Z0 y, Z0 = [-K0; I] on
+  // (basic0[0..r0), nonbasic0[0..nz0)).
+  bool eliminate_rows(const QpProblem& p, int row0, int nz0, int r0, const int* nonbasic0, const int* basic0,
+                      const Matrix& K0, const Vector& xp0);
   // active_set_dual.cpp: the reduced problem's one-sided rows and the dual method.
   // Row i of C, two-sided, as one-sided rows in y.
   void add_row(int i, double lo, double hi);
@@ -98,9 +97,6 @@ class ActiveSetBackend final : public QpBackend {
 
   int n_, n_eq_, n_in_, m_max_;
   QpSettings settings_;
-  RowMatrix Af_;
-  Vector beq_, c_;
-  Eigen::FullPivLU<RowMatrix> lu_;
   Matrix Z_;  // Z in its first nz columns
   Vector xfix_, slack_;
   std::vector<char> fixed_;
@@ -119,7 +115,7 @@ class ActiveSetBackend final : public QpBackend {
   int shared_rows_ = 0;
   Matrix M_, Kp_;  // eliminate_incremental: M (new rows x nz0), then its LU; K' (rank' x nz')
   Vector cm_;
-  std::vector<int> pc_;  // its column permutation
+  std::vector<int> pc_, free_;  // its column permutation; the free variables
   int nz_ = 0, rank_ = 0, m_ = 0, mu_ = 0, iterations_ = 0;
   bool infeasible_rows_ = false;
 };
