@@ -143,8 +143,21 @@ if(LEGATO_BUILD_PYTHON)
   find_package(nanobind CONFIG REQUIRED)
   nanobind_add_module(_core NB_STATIC
     bindings/module.cpp bindings/model.cpp bindings/wbc.cpp bindings/qp.cpp bindings/gait.cpp
-    bindings/controller.cpp)
+    bindings/controller.cpp bindings/sim_loop.cpp)
   target_link_libraries(_core PRIVATE legato_core)
+  # The C++ simulation loop needs MuJoCo's headers (the `mujoco` wheel's include/, a build
+  # requirement); it calls libmujoco through the library the `mujoco` module loads at run time.
+  execute_process(
+    COMMAND "${Python_EXECUTABLE}" -c "import mujoco, os; print(os.path.join(os.path.dirname(mujoco.__file__), 'include'))"
+    OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE LEGATO_MUJOCO_INCLUDE RESULT_VARIABLE _mj_rc ERROR_QUIET)
+  if(_mj_rc EQUAL 0 AND EXISTS "${LEGATO_MUJOCO_INCLUDE}/mujoco/mujoco.h")
+    message(STATUS "legato: the C++ simulation loop, with MuJoCo headers from ${LEGATO_MUJOCO_INCLUDE}")
+    target_include_directories(_core PRIVATE "${LEGATO_MUJOCO_INCLUDE}")
+    target_compile_definitions(_core PRIVATE LEGATO_WITH_MUJOCO_LOOP)
+    target_link_libraries(_core PRIVATE ${CMAKE_DL_LIBS})
+  else()
+    message(STATUS "legato: no MuJoCo headers found, the simulation runs its Python loop only")
+  endif()
   # At run time the Pinocchio and qpOASES libraries live in site-packages/cmeel.prefix/lib.
   set_target_properties(_core PROPERTIES
     INSTALL_RPATH "$ORIGIN/../cmeel.prefix/lib;$ORIGIN/../cmeel.prefix/lib64"

@@ -1,4 +1,4 @@
-"""Closed-loop real-time factor of a headless trot (MuJoCo + controller + Python loop), S1 and S3,
+"""Closed-loop real-time factor of a headless trot (MuJoCo + controller, the Python loop and the C++ one), S1 and S3,
 with and without logging, and the controller's time per tick while walking (median, p99).
 
     python benchmarks/bench_closed_loop.py [--robot hyq] [--duration 20] [--repeats 3]

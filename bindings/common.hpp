@@ -29,6 +29,7 @@ void bind_qp(nb::module_& m);
 void bind_wbc(nb::module_& m);
 void bind_gait(nb::module_& m);
 void bind_controller(nb::module_& m);
+void bind_sim_loop(nb::module_& m);
 
 /// "[0.1, -0.2, 0.3]" for a __repr__.
 template <typename Derived>

@@ -29,4 +29,5 @@ NB_MODULE(_core, m) {
   py::bind_wbc(m);
   py::bind_gait(m);
   py::bind_controller(m);
+  py::bind_sim_loop(m);
 }

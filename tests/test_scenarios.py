@@ -1,5 +1,6 @@
 """Scenarios, terrains, metrics, plots and video (issue 4)."""
 import functools
+import importlib.util
 import json
 import math
 
@@ -275,3 +276,64 @@ def test_video(tmp_path):
     path = rec.close()
     assert rec.frames == 10 and path.stat().st_size > 1000
     assert path.read_bytes()[4:8] == b"ftyp"  # an MP4 container
+
+
+needs_ray = pytest.mark.skipif(importlib.util.find_spec("ray") is None, reason="Ray is not installed")
+
+
+@needs_ray
+def test_scenarios_on_a_local_ray_cluster_equal_the_process_pool(tmp_path, capsys):
+    """`legato scenarios --ray local`: every run a Ray task of a cluster started here (2 CPUs,
+    loopback); the results equal the local pool's, run for run (timings aside)."""
+    from legato.cli import main
+    from legato.scenarios import load_scenario, run_many
+
+    names = ["flat_trot_s1", "flat_crawl_s3"] if all(n in available_scenarios() for n in ("flat_trot_s1", "flat_crawl_s3")) \
+        else available_scenarios()[:2]
+    scs = []
+    for n in names:
+        sc = load_scenario(n)
+        sc.duration = 2.0
+        scs.append(sc)
+    pool = run_many(scs, tmp_path / "pool", workers=2, progress=False)
+    on_ray = run_many(scs, tmp_path / "ray", workers=2, progress=False, ray="local")
+    import ray
+
+    assert not ray.is_initialized()  # the cluster it started is shut down
+    timing = ("wall_s", "real_time_factor", "controller_us", "versions", "run_dir", "time")
+    strip = lambda r: {k: v for k, v in r.items() if not any(t in k for t in timing)}  # noqa: E731
+    assert [strip(r) for r in pool] == [strip(r) for r in on_ray]
+    assert all("error" not in r for r in on_ray)
+    # the CLI's flag, and an address with no cluster behind it: a clear error
+    assert main(["scenarios", "--only", "named", "--duration", "1", "--ray", "local", "--workers", "2",
+                 "--out", str(tmp_path / "cli")]) == 0
+    results = json.loads((tmp_path / "cli" / "results.json").read_text())
+    assert results["ray"] == "local" and len(results["results"]) == len(available_scenarios())
+    from legato.errors import InvalidParameterError
+
+    with pytest.raises(InvalidParameterError, match="cannot join the Ray cluster"):
+        run_many(scs[:1], tmp_path / "none", progress=False, ray="127.0.0.1:1")
+
+
+@needs_ray
+def test_a_lost_ray_worker_is_retried_then_reported(tmp_path):
+    import sys
+
+    from ray import cloudpickle
+
+    from legato.parallel import run_unordered
+
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])  # the workers cannot import tests/
+    out = list(run_unordered(_dies_on_odd, [1, 2, 3, 4], workers=2, ray="local", retries=1,
+                             on_error=lambda job, exc: {"job": job, "error": type(exc).__name__}))
+    assert sorted(r["job"] for r in out) == [1, 2, 3, 4]
+    assert {r["job"] for r in out if "error" in r} == {1, 3}
+    assert {r["job"] for r in out if r.get("ok")} == {2, 4}
+
+
+def _dies_on_odd(job):
+    import os
+
+    if job % 2:
+        os._exit(3)  # the worker process dies: Ray retries the task, then gives up
+    return {"job": job, "ok": True}

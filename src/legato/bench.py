@@ -99,50 +99,55 @@ def print_bench_warm(results: dict) -> None:
 
 
 def bench_loop(robot: str = "hyq", duration: float = 20.0, stacks=("S1", "S3"), repeats: int = 3,
-               vx: float = 0.3, out=None) -> list[dict]:
-    """Closed-loop real-time factor of a headless trot (MuJoCo + controller + the Python loop),
-    with and without per-tick logging, and the controller's own time per tick while walking."""
+               vx: float = 0.3, out=None, loops=("python", "cpp")) -> list[dict]:
+    """Closed-loop real-time factor of a headless trot (MuJoCo + controller + the loop), with
+    and without per-tick logging, for the Python loop and the C++ one (same runs, one after the
+    other, so their ratio is measured in one run), and the controller's own time per tick."""
     import sys
 
-    from legato.sim.runner import CommandSchedule, Simulation
+    from legato.sim.runner import CommandSchedule, Simulation, cpp_loop_available
 
     out = out or sys.stdout
+    loops = [lp for lp in loops if lp != "cpp" or cpp_loop_available()]
     rows = []
     print(f"closed loop, {robot} trot at {vx} m/s, {duration:.0f} s walking after a 3 s stand-up, "
           f"{repeats} runs each (median of runs)", file=out)
-    print(f"{'stack':5s} {'log':4s} {'RTF':>6s} {'wall s':>7s} {'ctrl median us':>15s} {'ctrl p99 us':>12s} "
-          f"{'model us':>9s} {'wpg us':>7s} {'mj_step+py us':>14s}", file=out)
+    print(f"{'stack':5s} {'loop':6s} {'log':4s} {'RTF':>6s} {'wall s':>7s} {'ctrl median us':>15s} {'ctrl p99 us':>12s} "
+          f"{'model us':>9s} {'wpg us':>7s} {'rest us':>8s}", file=out)
     for stack in stacks:
         for log in (True, False):
-            rtf, wall, med, p99, wpg, rest, model = [], [], [], [], [], [], []
-            for _ in range(repeats):
-                sim = Simulation(robot, stack=stack)
-                schedule = CommandSchedule.constant("trot", vx=vx)
-                if log:
-                    res = sim.run(duration, schedule)
-                    c = res.arrays["controller"]
-                    col = res.columns["controller"].index
-                    walk = res.t >= res.walk_start
-                    total = c[walk, col("time_total_us")]
-                    med.append(np.median(total))
-                    p99.append(np.percentile(total, 99))
-                    wpg.append(np.median(c[walk, col("time_wpg_us")]))
-                    model.append(np.median(c[walk, col("time_model_us")]))
+            for loop in loops:
+                rtf, wall, med, p99, wpg, rest, model = [], [], [], [], [], [], []
+                for _ in range(repeats):
+                    sim = Simulation(robot, stack=stack)
+                    schedule = CommandSchedule.constant("trot", vx=vx)
+                    res = sim.run(duration, schedule, log=log, loop=loop)
                     rtf.append(res.summary["real_time_factor"])
                     wall.append(res.summary["wall_s"])
-                    rest.append(1e6 * res.summary["wall_s"] / len(res.t) - np.mean(c[:, col("time_total_us")]))
-                else:
-                    res = sim.run(duration, schedule, log=False)
-                    rtf.append(res.summary["real_time_factor"])
-                    wall.append(res.summary["wall_s"])
-            row = {"stack": stack, "log": log, "real_time_factor": float(np.median(rtf)),
-                   "wall_s": float(np.median(wall))}
-            if med:
-                row.update(controller_median_us=float(np.median(med)), controller_p99_us=float(np.median(p99)),
-                           wpg_median_us=float(np.median(wpg)), model_median_us=float(np.median(model)),
-                           other_us_per_tick=float(np.median(rest)))
-            rows.append(row)
-            print(f"{stack:5s} {'yes' if log else 'no':4s} {row['real_time_factor']:6.1f} {row['wall_s']:7.2f} "
-                  + (f"{row['controller_median_us']:15.1f} {row['controller_p99_us']:12.1f} {row['model_median_us']:9.1f} {row['wpg_median_us']:7.1f} "
-                     f"{row['other_us_per_tick']:14.1f}" if med else ""), file=out, flush=True)
+                    if log:
+                        c = res.arrays["controller"]
+                        col = res.columns["controller"].index
+                        walk = res.t >= res.walk_start
+                        total = c[walk, col("time_total_us")]
+                        med.append(np.median(total))
+                        p99.append(np.percentile(total, 99))
+                        wpg.append(np.median(c[walk, col("time_wpg_us")]))
+                        model.append(np.median(c[walk, col("time_model_us")]))
+                        rest.append(1e6 * res.summary["wall_s"] / len(res.t) - np.mean(c[:, col("time_total_us")]))
+                row = {"stack": stack, "loop": loop, "log": log, "real_time_factor": float(np.median(rtf)),
+                       "wall_s": float(np.median(wall))}
+                if med:
+                    row.update(controller_median_us=float(np.median(med)), controller_p99_us=float(np.median(p99)),
+                               wpg_median_us=float(np.median(wpg)), model_median_us=float(np.median(model)),
+                               other_us_per_tick=float(np.median(rest)))
+                rows.append(row)
+                print(f"{stack:5s} {loop:6s} {'yes' if log else 'no':4s} {row['real_time_factor']:6.1f} {row['wall_s']:7.2f} "
+                      + (f"{row['controller_median_us']:15.1f} {row['controller_p99_us']:12.1f} {row['model_median_us']:9.1f} "
+                         f"{row['wpg_median_us']:7.1f} {row['other_us_per_tick']:8.1f}" if med else ""), file=out, flush=True)
+    by = {(r["stack"], r["log"], r["loop"]): r["real_time_factor"] for r in rows}
+    for stack in stacks:
+        for log in (True, False):
+            if (stack, log, "cpp") in by and (stack, log, "python") in by:
+                print(f"{stack} {'with' if log else 'without'} log: C++ loop x{by[stack, log, 'cpp'] / by[stack, log, 'python']:.2f} "
+                      f"the Python loop's real-time factor", file=out)
     return rows

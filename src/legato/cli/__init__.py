@@ -132,6 +132,9 @@ def _parser() -> argparse.ArgumentParser:
     sc.set_defaults(func=scenarios_cli.scenario_command)
     ss = sub.add_parser("scenarios", help="every scenario and the terrain matrix in parallel; results table")
     ss.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
+    ss.add_argument("--ray", metavar="WHERE", default=None,
+                    help="run each scenario as a Ray task: local (a cluster on this machine), auto (the one "
+                         "`ray start` runs here) or a cluster's address; pip install 'legato[ray]'")
     ss.add_argument("--out", default="runs/scenarios")
     ss.add_argument("--only", choices=["all", "named", "matrix"], default="all")
     ss.add_argument("--duration", type=_seconds, help="shorten every scenario to this walking time [s]")
@@ -144,6 +147,8 @@ def _parser() -> argparse.ArgumentParser:
     rb.add_argument("--checks", default=None, help="checks, comma-separated (default all): " + ", ".join(robustness_cli.checks()))
     rb.add_argument("--quick", action="store_true", help="a short subset (CI's): fewer seeds and phases, no bisection")
     rb.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
+    rb.add_argument("--ray", metavar="WHERE", default=None,
+                    help="run each trial as a Ray task: local, auto or a cluster's address (see `legato scenarios`)")
     rb.add_argument("--out", default="runs/robustness")
     rb.set_defaults(func=robustness_cli.robustness_command)
     ro = sub.add_parser("robot", help="robot profiles: init (from a URDF), check")

@@ -41,7 +41,8 @@ def robustness_command(args) -> int:
         line = f"[{bar:<{width}}] {done}/{total}  {rec['robot']} {rec['stack']} {rec['check']} {rec['params'] or ''} {mark}"
         print(("\r" if sys.stdout.isatty() else "") + line[:150], end="" if sys.stdout.isatty() else "\n", flush=True)
 
-    report = run_battery(robots, stacks, quick=args.quick, workers=args.workers, checks=selected, progress=progress)
+    report = run_battery(robots, stacks, quick=args.quick, workers=args.workers, checks=selected, progress=progress,
+                         ray=args.ray)
     if sys.stdout.isatty():
         print()
     table = results_markdown(report)

@@ -41,13 +41,13 @@ def scenarios_command(args) -> int:
     if args.duration:
         scenarios = [s.shortened(args.duration) for s in scenarios]
     t0 = time.perf_counter()
-    results = run_many(scenarios, args.out, workers=args.workers, video=args.video)
+    results = run_many(scenarios, args.out, workers=args.workers, video=args.video, ray=args.ray)
     wall = time.perf_counter() - t0
     table = results_markdown(results)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "results.md").write_text(table + "\n")
-    (out / "results.json").write_text(json.dumps({"wall_s": wall, "workers": args.workers, "results": results}, indent=2))
+    (out / "results.json").write_text(json.dumps({"wall_s": wall, "workers": args.workers, "ray": args.ray, "results": results}, indent=2))
     print(table)
     print(f"{len(results)} scenarios in {wall:.1f} s; results in {out / 'results.md'} and {out / 'results.json'}")
     return 1 if any("error" in r for r in results) else 0

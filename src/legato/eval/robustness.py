@@ -242,24 +242,26 @@ def _safe_run(trial):
                 "params": dict(trial.params), "ok": False, "error": f"{type(exc).__name__}: {exc}"}
 
 
-def run_battery(robots, stacks, quick: bool = False, workers: int | None = None, checks=None, progress=None) -> dict:
-    """Every trial for every robot and stack, in `workers` processes. Returns {"results": [...],
-    "wall_s", "workers", "quick"}; `progress(done, total, record)` after each trial."""
+def _lost(trial, exc) -> dict:
+    return {"check": trial.check, "robot": trial.robot, "stack": trial.stack, "seed": trial.seed,
+            "params": dict(trial.params), "ok": False, "error": f"worker lost: {type(exc).__name__}: {exc}"}
+
+
+def run_battery(robots, stacks, quick: bool = False, workers: int | None = None, checks=None, progress=None,
+                ray: str | None = None) -> dict:
+    """Every trial for every robot and stack, in `workers` processes or as Ray tasks (`ray`:
+    "local", "auto" or an address, see legato.parallel). Returns {"results": [...], "wall_s",
+    "workers", "quick"}; `progress(done, total, record)` after each trial."""
+    from legato.parallel import run_unordered
+
     jobs = [t for r in robots for s in stacks for t in trials(r, s, quick, checks)]
     workers = workers or mp.cpu_count()
     t0 = time.perf_counter()
     results = []
-    if workers == 1:
-        for t in jobs:
-            results.append(_safe_run(t))
-            if progress:
-                progress(len(results), len(jobs), results[-1])
-    else:
-        with mp.get_context("spawn").Pool(workers) as pool:
-            for rec in pool.imap_unordered(_safe_run, jobs):
-                results.append(rec)
-                if progress:
-                    progress(len(results), len(jobs), rec)
+    for rec in run_unordered(_safe_run, jobs, workers, ray=ray, on_error=_lost, start_method="spawn"):
+        results.append(rec)
+        if progress:
+            progress(len(results), len(jobs), rec)
     results.sort(key=lambda x: (x["robot"], x["stack"], list(CHECKS).index(x["check"]), json.dumps(x["params"], sort_keys=True), x["seed"]))
     return {"results": results, "wall_s": round(time.perf_counter() - t0, 1), "workers": workers, "quick": quick}
 

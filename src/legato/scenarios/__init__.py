@@ -260,26 +260,30 @@ def _worker(args):
                 "error": f"{type(exc).__name__}: {exc}"}
 
 
-def run_many(scenarios: list[Scenario], out_dir="runs/scenarios", workers: int | None = None, video=False,
-             progress=True) -> list[dict]:
-    """Runs scenarios in parallel worker processes (all cores by default), with a progress bar."""
-    import multiprocessing as mp
-    import os
+def _lost(job, exc) -> dict:
+    """The record of a scenario whose worker was lost (Ray retried it and gave up)."""
+    sc = job[0]
+    return {"scenario": sc.name, "robot": sc.robot, "stack": sc.stack, "terrain": sc.terrain.get("kind"),
+            "error": f"worker lost: {type(exc).__name__}: {exc}"}
 
-    workers = workers or os.cpu_count() or 1
+
+def run_many(scenarios: list[Scenario], out_dir="runs/scenarios", workers: int | None = None, video=False,
+             progress=True, ray: str | None = None) -> list[dict]:
+    """Runs scenarios in parallel worker processes (all cores by default), or as Ray tasks
+    (`ray`: "local", "auto" or an address, see legato.parallel), with a progress bar."""
+    from legato.parallel import run_unordered
+
     jobs = [(s, out_dir, video) for s in scenarios]
     results = []
     t0 = time.perf_counter()
-    ctx = mp.get_context("spawn" if sys.platform == "darwin" else "fork")
-    with ctx.Pool(workers) as pool:
-        for i, r in enumerate(pool.imap_unordered(_worker, jobs), 1):
-            results.append(r)
-            if progress:
-                n = len(jobs)
-                bar = "#" * int(30 * i / n)
-                status = "ERROR" if "error" in r else ("FELL" if r.get("falls") else "ok")
-                print(f"\r[{bar:<30}] {i}/{n}  {time.perf_counter() - t0:6.1f} s  {r['scenario']} {status}".ljust(100),
-                      end="\n" if i == n else "", flush=True)
+    for i, r in enumerate(run_unordered(_worker, jobs, workers, ray=ray, on_error=_lost), 1):
+        results.append(r)
+        if progress:
+            n = len(jobs)
+            bar = "#" * int(30 * i / n)
+            status = "ERROR" if "error" in r else ("FELL" if r.get("falls") else "ok")
+            print(f"\r[{bar:<30}] {i}/{n}  {time.perf_counter() - t0:6.1f} s  {r['scenario']} {status}".ljust(100),
+                  end="\n" if i == n else "", flush=True)
     order = {s.name: i for i, s in enumerate(scenarios)}
     results.sort(key=lambda r: order[r["scenario"]])
     return results

@@ -84,19 +84,90 @@ class Simulation:
     def __repr__(self) -> str:
         return f"Simulation(robot={self.robot!r}, stack={self.stack!r}, terrain={self.terrain.kind!r}, seed={self.seed})"
 
+    def _run_cpp(self, n_ticks, stand_tick, walk_tick, report_every, pushes, schedule, command_row, cmd_log,
+                 logs, log, progress):
+        """The ticks of run() in C++ (legato._core._SimLoop), events between segments as in the Python loop.
+        Returns (ticks run, failure or None)."""
+        from legato import _core
+
+        plant, ctrl, dt = self.plant, self.ctrl, self.dt
+        sens = plant.sensors
+        sl = plant.sim.sensor_slices
+        rng_span = lambda sl_: np.arange(sl_.start, sl_.stop, dtype=np.int64)  # noqa: E731
+        layout = {
+            "quat": sens._quat_idx.astype(np.int64), "gyro": rng_span(sl["gyro"]), "q": rng_span(sl["q"]),
+            "dq": rng_span(sl["dq"]), "tau": rng_span(sl["tau"]),
+            "contact_adr": plant._contact_adr.reshape(-1).astype(np.int64),
+            "qpos_order": plant.qpos_order.astype(np.int64), "qvel_order": plant.qvel_order.astype(np.int64),
+            "foot_sites": plant._foot_sites.astype(np.int64), "non_foot_geoms": plant._non_foot_geoms.astype(np.int64),
+            "root_geoms": plant._root_geoms.astype(np.int64), "foot_zone": float(plant._foot_zone),
+        }
+        loop = _core._SimLoop(self.model._address, self.data._address, _libmujoco(), ctrl, layout)
+        nz = sens.noise
+        std = np.array([nz.orientation_std, nz.gyro_std, nz.q_std, nz.dq_std, nz.tau_std], dtype=float)
+        if sens._noisy:  # the standard normals Sensors.read would draw, tick by tick, in its order
+            cols = 3 * (std[0] > 0) + 3 * (std[1] > 0) + sens.n * int((std[2:] > 0).sum())
+            noise = sens.rng.standard_normal((n_ticks, int(cols)))
+        else:
+            noise = np.zeros((0, 0))
+        bias = np.ascontiguousarray(sens.gyro_bias, dtype=float)
+        ring, ring_i = plant._commands, plant._command_i
+        state = schedule.state
+        k, failure = 0, None
+        while k < n_ticks:
+            if k == stand_tick:
+                ctrl.stand_up()
+            if pushes.next_tick is not None and k >= pushes.next_tick:
+                pushes.apply_due(plant, k)
+            if k >= walk_tick and schedule.next_time() <= (k - walk_tick) * dt + 1e-12:
+                schedule.apply_due(ctrl, (k - walk_tick) * dt)
+                command_row[:] = [state[c] for c in COMMAND_KEYS]
+            end = min(n_ticks, _schedule_tick(schedule, k, walk_tick, dt, n_ticks))
+            if stand_tick > k:
+                end = min(end, stand_tick)
+            if pushes.next_tick is not None:
+                end = min(end, max(pushes.next_tick, k + 1))
+            if progress is not None:
+                end = min(end, -(-k // report_every) * report_every + 1)
+            done, ring_i = loop.run(k, end, logs, noise, std, bias, ring, ring_i, log)
+            if cmd_log is not None:
+                cmd_log[k:done] = command_row
+            if done < end:  # MuJoCo reset the state
+                failure = plant.failure() or "MuJoCo reset the simulation"
+                k = done
+                break
+            if progress is not None and (done - 1) % report_every == 0:
+                progress((done - 1) * dt, n_ticks * dt)
+            k = done
+        plant._command_i = ring_i
+        return k, failure
+
     def run(self, duration: float, schedule: CommandSchedule | None = None, walk_start: float = 3.0,
             stand_up_at: float = 0.2, log: bool = True, progress=None, viewer=None,
-            disturbances=None) -> RunLog:
+            disturbances=None, loop: str = "auto") -> RunLog:
         """Simulates stand-up, then `duration` seconds from `walk_start` on under `schedule`
         (times relative to the walk start). Returns the log and the summary. Every argument,
         command and disturbance is checked before the first tick. A MuJoCo failure (an unstable
         simulation that MuJoCo resets) ends the run there: the log stops at that tick and the
-        summary says `failed` with the reason."""
+        summary says `failed` with the reason.
+
+        `loop`: "cpp" steps MuJoCo, the sensors and the controller in C++ between events (the
+        commands, pushes and stand-up stay in Python), "python" in this module's loop (the
+        reference; the two give the same log bit for bit), "auto" the C++ loop where this build
+        has it and no `viewer` asks for every tick."""
         check_number(duration, "duration", 0.0, strict=True, unit="s")
         check_number(walk_start, "walk_start", 0.0, unit="s")
         check_number(stand_up_at, "stand_up_at", 0.0, unit="s")
         if walk_start + duration > MAX_DURATION_S:
             raise InvalidParameterError(f"a run lasts at most {MAX_DURATION_S:g} s, got {walk_start + duration:g}")
+        if loop not in ("auto", "cpp", "python"):
+            raise InvalidParameterError(f"loop must be 'auto', 'cpp' or 'python', got {loop!r}")
+        if loop == "cpp" and viewer is not None:
+            raise InvalidParameterError("loop='cpp' runs without a viewer (it sees no single tick); use 'python'")
+        if loop == "cpp" and not cpp_loop_available():
+            raise InvalidParameterError("this build of Legato has no C++ simulation loop (built without MuJoCo's "
+                                        "headers, or another MuJoCo version is loaded); use loop='python'")
+        use_cpp = loop == "cpp" or (loop == "auto" and viewer is None and cpp_loop_available())
         if self._ran:
             raise InvalidParameterError("a Simulation runs once (the controller keeps its state); make a new one")
         schedule = schedule or CommandSchedule.constant("trot")
@@ -131,7 +202,14 @@ class Simulation:
         command_row = np.array([state[c] for c in COMMAND_KEYS])  # the command in force
         failure = None
         wall0 = time.perf_counter()
-        for k in range(n_ticks):
+        if use_cpp:
+            logs = {"ctrl_times": ctrl_times, "contacts": contacts_log, "total_col": total_col}
+            if log:
+                logs.update(controller=c_log, inputs=in_log, qpos=qpos_log, qvel=qvel_log, feet=feet_log,
+                            contact_forces=grf_log)
+            n_ticks, failure = self._run_cpp(n_ticks, stand_tick, walk_tick, report_every, pushes, schedule,
+                                             command_row, cmd_log if log else None, logs, log, progress)
+        for k in range(0 if not use_cpp else n_ticks, n_ticks):
             if k == stand_tick:
                 ctrl.stand_up()
             if pushes.next_tick is not None and k >= pushes.next_tick:
@@ -185,6 +263,40 @@ class Simulation:
         summary = summarize(t, arrays, rec.columns, walk_start, dt, ctrl_times, wall, stats)
         summary.update(failed)
         return RunLog(self.robot, self.stack, dt, walk_start, t, arrays, rec.columns, summary, meta)
+
+
+def cpp_loop_available() -> bool:
+    """Whether this build has the C++ simulation loop and the loaded MuJoCo is the version of its headers."""
+    from legato import _core
+
+    return bool(getattr(_core, "_MUJOCO_LOOP_VERSION", 0)) and _core._MUJOCO_LOOP_VERSION == mujoco.mj_version()
+
+
+def _libmujoco() -> str:
+    import glob
+    import os
+
+    libs = sorted(glob.glob(os.path.join(os.path.dirname(mujoco.__file__), "libmujoco.so*")))
+    if not libs:
+        raise InvalidParameterError(f"no libmujoco.so in {os.path.dirname(mujoco.__file__)}")
+    return libs[0]
+
+
+def _schedule_tick(schedule, k: int, walk_tick: int, dt: float, n_ticks: int) -> int:
+    """The first tick after k at which the Python loop applies the schedule's next point."""
+    t = schedule.next_time()
+    if not np.isfinite(t):
+        return n_ticks
+
+    def due(j):
+        return j >= walk_tick and t <= (j - walk_tick) * dt + 1e-12
+
+    j = max(k + 1, walk_tick + int(np.floor(max(t - 1e-12, 0.0) / dt)) - 1)
+    while j > k + 1 and due(j - 1):
+        j -= 1
+    while j < n_ticks and not due(j):
+        j += 1
+    return j
 
 
 def _legato_version() -> str:

@@ -8,6 +8,7 @@ run, all from one seeded generator (runs are reproducible).
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 
@@ -95,7 +96,9 @@ class Sensors:
         if nz.orientation_std > 0:
             dtheta = rng.normal(0.0, nz.orientation_std, 3)
             dquat = np.concatenate([0.5 * dtheta, [1.0]])
-            quat[:] = quat_mul_xyzw(quat, dquat / np.linalg.norm(dquat))
+            # The norm summed in a fixed order (the C++ loop's): np.linalg.norm's BLAS may not.
+            norm = math.sqrt(dquat[0] * dquat[0] + dquat[1] * dquat[1] + dquat[2] * dquat[2] + dquat[3] * dquat[3])
+            quat[:] = quat_mul_xyzw(quat, dquat / norm)
         gyro += self.gyro_bias + (rng.normal(0.0, nz.gyro_std, 3) if nz.gyro_std > 0 else 0.0)
         if nz.q_std > 0:
             q += rng.normal(0.0, nz.q_std, self.n)
