@@ -58,21 +58,27 @@ def test_hyq_standing(stack):
 
 
 def qp_by_daqp(problem):
-    """Solve a level's QP with an independent solver (DAQP through qpsolvers)."""
+    """Solve a level's QP with an independent solver (DAQP through qpsolvers). A lower level's
+    feasible set can be a degenerate vertex (inequalities active above, held there by Eq. 13,
+    and met by the level above only to its tolerance), which DAQP may call infeasible: the
+    inequalities are then widened, by 1e-9 up to 1e-7 (the costs compared below are unchanged to
+    well within their 1e-6 tolerance)."""
     H, g = np.array(problem.H), np.array(problem.g)
     C, l, u = np.array(problem.C), np.array(problem.l), np.array(problem.u)
     G = np.vstack([C, -C])
-    # The inequalities widened by 1e-9: a lower level's feasible set can be a degenerate vertex
-    # (inequalities active above, held there by Eq. 13), which DAQP may then call infeasible.
-    h = np.r_[u, -l] + 1e-9
-    keep = np.abs(h) < legato.NO_BOUND
-    lb = np.array(problem.lb)
-    ub = np.array(problem.ub)
-    free = lb < ub
-    lb[free] -= 1e-9
-    ub[free] += 1e-9
     A, b = independent_rows(np.array(problem.A), np.array(problem.b))
-    return qpsolvers.solve_qp(H, g, G[keep], h[keep], A, b, lb, ub, solver="daqp")
+    for widen in (0.0, 1e-9, 1e-8, 1e-7):
+        h = np.r_[u, -l] + widen
+        keep = np.abs(h) < legato.NO_BOUND
+        lb = np.array(problem.lb)
+        ub = np.array(problem.ub)
+        free = lb < ub
+        lb[free] -= widen
+        ub[free] += widen
+        x = qpsolvers.solve_qp(H, g, G[keep], h[keep], A, b, lb, ub, solver="daqp")
+        if x is not None:
+            return x
+    return None
 
 
 def independent_rows(A, b, tol=1e-9):

@@ -15,7 +15,6 @@ ActiveSetBackend::ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& 
       n_in_(n_in),
       m_max_(2 * (n_in + n)),
       settings_(s),
-      Z_(Matrix::Zero(n, n)),
       xfix_(Vector::Zero(n)),
       slack_(Vector::Zero(2 * (n_in + n))),
       fixed_(n, 0),
@@ -56,7 +55,8 @@ ActiveSetBackend::ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& 
       Kp_(Matrix::Zero(n, n)),
       cm_(Vector::Zero(n_eq)),
       pc_(n, 0),
-      free_(n, 0) {
+      free_(n, 0),
+      bidx_(n, -1) {
 }
 
 bool ActiveSetBackend::chain_after(const QpBackend* prev, int shared_rows) {
@@ -75,7 +75,6 @@ QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
   iterations_ = 0;
   if (!eliminate_incremental(p)) return QpStatus::PrimalInfeasible;
   const int nz = nz_;
-  const auto Z = Z_.leftCols(nz);
   const int r = rank_;
   if (p.has_least_squares) {
     reduced_cost_least_squares(p);
@@ -110,8 +109,10 @@ QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
   }
   const QpStatus status = goldfarb_idnani(nz);
   if (status != QpStatus::Solved) return status;
+  // x = xp + Z y, Z = [-K; I] on (B, N).
   x = xp_;
-  x.noalias() += Z * y_.head(nz);
+  for (int j = 0; j < nz; ++j) x[nonbasic_[j]] += y_[j];
+  for (int b = 0; b < r; ++b) x[basic_[b]] -= K_.row(b).head(nz).dot(y_.head(nz));
   if (!x.allFinite()) return QpStatus::NonFinite;
   return QpStatus::Solved;
 }
@@ -153,14 +154,18 @@ void ActiveSetBackend::reduced_cost_least_squares(const QpProblem& p) {
     FZ.noalias() -= FB * K_.topLeftCorner(r, nz);
   }
   // Only the lower triangle: the Cholesky factorization reads nothing else.
+  // (Dot products of FZ's contiguous columns: twice as fast as Eigen's rankUpdate at these sizes.)
   auto G = G_.topLeftCorner(nz, nz);
-  G.setZero();
-  G.selfadjointView<Eigen::Lower>().rankUpdate(FZ.transpose());
-  for (int j = 0; j < nz; ++j) G(j, j) += p.reg[nonbasic_[j]];
+  for (int j = 0; j < nz; ++j) {
+    for (int i = j; i < nz; ++i) G(i, j) = FZ.col(i).dot(FZ.col(j));
+    G(j, j) += p.reg[nonbasic_[j]];
+  }
   if (r > 0) {
     auto KD = HZB_.topLeftCorner(r, nz);  // diag(sqrt(reg_B)) K
     for (int i = 0; i < r; ++i) KD.row(i) = std::sqrt(p.reg[basic_[i]]) * K_.row(i).head(nz);
-    G.selfadjointView<Eigen::Lower>().rankUpdate(KD.transpose());
+    for (int j = 0; j < nz; ++j) {
+      for (int i = j; i < nz; ++i) G(i, j) += KD.col(i).dot(KD.col(j));
+    }
   }
   res_.head(nr).noalias() = p.F * xp_;
   res_.head(nr) -= p.f;
@@ -289,11 +294,9 @@ bool ActiveSetBackend::eliminate_rows(const QpProblem& p, int row0, int nz0, int
       K_(i, jj) = s;
     }
     for (int b = 0; b < rank; ++b) K_(r0 + b, jj) = Kp_(b, jj);
-    auto z = Z_.col(jj);
-    z.setZero();
-    z[nonbasic_[jj]] = 1.0;
-    for (int i = 0; i < rank_; ++i) z[basic_[i]] = -K_(i, jj);
   }
+  for (int i = 0; i < n_; ++i) bidx_[i] = -1;
+  for (int b = 0; b < rank_; ++b) bidx_[basic_[b]] = b;
   nz_ = nz;
   return true;
 }

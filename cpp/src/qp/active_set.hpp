@@ -97,7 +97,6 @@ class ActiveSetBackend final : public QpBackend {
 
   int n_, n_eq_, n_in_, m_max_;
   QpSettings settings_;
-  Matrix Z_;  // Z in its first nz columns
   Vector xfix_, slack_;
   std::vector<char> fixed_;
   Vector w_, xp_;
@@ -115,7 +114,7 @@ class ActiveSetBackend final : public QpBackend {
   int shared_rows_ = 0;
   Matrix M_, Kp_;  // eliminate_incremental: M (new rows x nz0), then its LU; K' (rank' x nz')
   Vector cm_;
-  std::vector<int> pc_, free_;  // its column permutation; the free variables
+  std::vector<int> pc_, free_, bidx_;  // its column permutation; the free variables; i -> its basic position
   int nz_ = 0, rank_ = 0, m_ = 0, mu_ = 0, iterations_ = 0;
   bool infeasible_rows_ = false;
 };

@@ -38,7 +38,7 @@ void ActiveSetBackend::add_row(int i, double lo, double hi) {
 
 // Bound on variable i. A non-basic variable is one coordinate of y (x_i = xp_i + y_j): its
 // rows are kept as unit rows, whose slack and J^T n cost O(1) and O(nz) instead of O(nz) and
-// O(nz^2). A basic variable's row of Z is dense.
+// O(nz^2). A basic variable's row of Z is dense (-K's row).
 void ActiveSetBackend::add_unit_row(int i, double lo, double hi) {
   const int nz = nz_;
   const bool has_lo = lo > -kNoBound, has_hi = hi < kNoBound;
@@ -56,12 +56,13 @@ void ActiveSetBackend::add_unit_row(int i, double lo, double hi) {
     }
     return;
   }
+  const int b = bidx_[i];  // Z's row of a basic variable: -K's row
   if (has_lo) {
-    N_.row(m_).head(nz) = Z_.row(i).head(nz);
+    N_.row(m_).head(nz) = -K_.row(b).head(nz);
     bn_[m_++] = lo - xp_[i];
   }
   if (has_hi) {
-    N_.row(m_).head(nz) = -Z_.row(i).head(nz);
+    N_.row(m_).head(nz) = K_.row(b).head(nz);
     bn_[m_++] = xp_[i] - hi;
   }
 }
@@ -71,18 +72,23 @@ QpStatus ActiveSetBackend::goldfarb_idnani(int nz) {
   Eigen::Ref<Matrix> G = G_.topLeftCorner(nz, nz);
   Eigen::LLT<Eigen::Ref<Matrix>> llt(G);
   if (llt.info() != Eigen::Success) return QpStatus::Failed;
-  // L^T J = I by columns, back substitution over contiguous columns of L (Eigen's blocked
-  // triangular solver costs several times more at these sizes).
+  // J = L^-T: column c of J is row c of X = L^-1, and L X = I gives, row after row,
+  // X(c, :) = (e_c - sum_{k<c} L(c, k) X(k, :)) / L(c, c): axpys over the contiguous columns
+  // of J already computed (vectorized; a dot-product back substitution is latency-bound and
+  // 4x slower at these sizes, Eigen's blocked triangular solver slower still).
   const auto& L = G;
-  J_.topLeftCorner(nz, nz).setZero();
   for (int c = 0; c < nz; ++c) {
     double* x = &J_(0, c);
-    for (int i = c; i >= 0; --i) {
-      double s = (i == c) ? 1.0 : 0.0;
-      const double* li = &L(0, i);
-      for (int k = i + 1; k <= c; ++k) s -= li[k] * x[k];
-      x[i] = s / li[i];
+    for (int i = 0; i < c; ++i) x[i] = 0.0;
+    x[c] = 1.0;
+    for (int k = 0; k < c; ++k) {
+      const double l = L(c, k);
+      const double* xk = &J_(0, k);
+      for (int i = 0; i <= k; ++i) x[i] -= l * xk[i];
     }
+    const double inv = 1.0 / L(c, c);
+    for (int i = 0; i <= c; ++i) x[i] *= inv;
+    for (int i = c + 1; i < nz; ++i) x[i] = 0.0;
   }
   // Unconstrained minimum y = -G^-1 a = -J J^T a.
   tmp_.head(nz).noalias() = J_.topLeftCorner(nz, nz).transpose() * a_.head(nz);
