@@ -52,7 +52,7 @@ ActiveSetBackend::ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& 
       active_(n + 1, -1),
       is_active_(m_max_, 0),
       M_(Matrix::Zero(n_eq, n)),
-      Kp_(Matrix::Zero(n, n)),
+      Kp_(RowMatrix::Zero(n, n)),
       cm_(Vector::Zero(n_eq)),
       pc_(n, 0),
       free_(n, 0),
@@ -272,12 +272,17 @@ bool ActiveSetBackend::eliminate_rows(const QpProblem& p, int row0, int nz0, int
     for (int i = 0; i < r0; ++i) xp_[basic0[i]] -= K0(i, yj) * yb;
   }
   const int nz = nz0 - rank;
-  for (int jj = 0; jj < nz; ++jj) {
-    for (int i = rank - 1; i >= 0; --i) {
-      double s = M_(i, rank + jj);
-      for (int k = i + 1; k < rank; ++k) s -= M_(i, k) * Kp_(k, jj);
-      Kp_(i, jj) = s / M_(i, i);
+  // Row by row (K' row-major: axpys over its contiguous rows, one division per row).
+  for (int i = rank - 1; i >= 0; --i) {
+    double* ki = &Kp_(i, 0);
+    for (int jj = 0; jj < nz; ++jj) ki[jj] = M_(i, rank + jj);
+    for (int k = i + 1; k < rank; ++k) {
+      const double m = M_(i, k);
+      const double* kk = &Kp_(k, 0);
+      for (int jj = 0; jj < nz; ++jj) ki[jj] -= m * kk[jj];
     }
+    const double inv = 1.0 / M_(i, i);
+    for (int jj = 0; jj < nz; ++jj) ki[jj] *= inv;
   }
   // Compose: B = B0 + B', N = N' (in the order of Q); K = [K0_N' - K0_B' K'; K'].
   rank_ = r0 + rank;

@@ -112,7 +112,8 @@ class ActiveSetBackend final : public QpBackend {
   std::vector<char> is_active_;
   const ActiveSetBackend* prev_ = nullptr;
   int shared_rows_ = 0;
-  Matrix M_, Kp_;  // eliminate_incremental: M (new rows x nz0), then its LU; K' (rank' x nz')
+  Matrix M_;      // eliminate_rows: M (new rows x nz0), then its LU
+  RowMatrix Kp_;  // K' (rank' x nz')
   Vector cm_;
   std::vector<int> pc_, free_, bidx_;  // its column permutation; the free variables; i -> its basic position
   int nz_ = 0, rank_ = 0, m_ = 0, mu_ = 0, iterations_ = 0;
