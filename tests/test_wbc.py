@@ -371,7 +371,8 @@ def test_qpoases_backend_agrees_with_proxqp():
 
 def test_incremental_elimination_solves_the_same_cascade():
     """S3's levels take the elimination of the level above (HqpSettings.incremental_elimination,
-    the default) and find the solutions of the elimination of every stacked row from scratch."""
+    the default) and its active constraints as hints (QpSettings.active_set_hints), and find the
+    solutions of the elimination of every stacked row from scratch, in the most-violated order."""
     from legato.bench import random_states
 
     a = legato.make_controller("hyq", stack="S3")

@@ -56,7 +56,12 @@ ActiveSetBackend::ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& 
       cm_(Vector::Zero(n_eq)),
       pc_(n, 0),
       free_(n, 0),
-      bidx_(n, -1) {
+      bidx_(n, -1),
+      dkey_(2 * (n_in + n), -1),
+      ukey_(2 * n, -1),
+      c_of_key_(2 * (n_in + n), -1),
+      last_keys_(n + 1, -1),
+      hints_(n + 1, -1) {
 }
 
 bool ActiveSetBackend::chain_after(const QpBackend* prev, int shared_rows) {
@@ -100,6 +105,7 @@ QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
   }
   if (infeasible_rows_) return QpStatus::PrimalInfeasible;
   if (nz == 0) {
+    n_last_ = 0;
     // Fully determined by the equalities: only check feasibility.
     for (int c = 0; c < m_ + mu_; ++c) {
       if (bound(c) > feas_tol(c)) return QpStatus::PrimalInfeasible;

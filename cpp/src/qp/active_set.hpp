@@ -32,7 +32,7 @@ class ActiveSetBackend final : public QpBackend {
   ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& s);
   const char* name() const override { return "activeset"; }
   int iterations() const override { return iterations_; }
-  void reset() override {}
+  void reset() override { n_last_ = 0; }
   bool needs_hessian() const override { return false; }
   QpStatus solve(const QpProblem& p, Eigen::Ref<Vector> x) override;
   bool chain_after(const QpBackend* prev, int shared_rows) override;
@@ -65,6 +65,9 @@ class ActiveSetBackend final : public QpBackend {
   // O(nz^2). A basic variable's row of Z is dense.
   void add_unit_row(int i, double lo, double hi);
   QpStatus goldfarb_idnani(int nz);
+  // J = L^-T from G_'s factor, the unconstrained minimum, then the dual steps (hinted: the
+  // level above's active constraints first).
+  QpStatus dual_iterations(int nz, bool hinted);
 
   double feas_tol(int c) const { return 1e-9 * (1.0 + std::abs(bound(c))); }
 
@@ -116,6 +119,11 @@ class ActiveSetBackend final : public QpBackend {
   RowMatrix Kp_;  // K' (rank' x nz')
   Vector cm_;
   std::vector<int> pc_, free_, bidx_;  // its column permutation; the free variables; i -> its basic position
+  // Active-set hints: the key of each constraint (2 i + side for row i of C, then
+  // 2 (n_in + i) + side for variable i's bound), the constraint of each key in this solve, and
+  // the keys active at the last solution, in the order they were added.
+  std::vector<int> dkey_, ukey_, c_of_key_, last_keys_, hints_;
+  int n_last_ = 0;
   int nz_ = 0, rank_ = 0, m_ = 0, mu_ = 0, iterations_ = 0;
   bool infeasible_rows_ = false;
 };

@@ -28,10 +28,12 @@ void ActiveSetBackend::add_row(int i, double lo, double hi) {
   }
   if (has_lo) {
     N_.row(m_).head(nz) = cz;
+    dkey_[m_] = 2 * i;
     bn_[m_++] = lo - cx;
   }
   if (has_hi) {
     N_.row(m_).head(nz) = -cz;
+    dkey_[m_] = 2 * i + 1;
     bn_[m_++] = cx - hi;
   }
 }
@@ -43,15 +45,18 @@ void ActiveSetBackend::add_unit_row(int i, double lo, double hi) {
   const int nz = nz_;
   const bool has_lo = lo > -kNoBound, has_hi = hi < kNoBound;
   const int j = yidx_[i];
+  const int key = 2 * (n_in_ + i);
   if (j >= 0) {
     if (has_lo) {
       uj_[mu_] = j;
       usg_[mu_] = 1.0;
+      ukey_[mu_] = key;
       bu_[mu_++] = lo - xp_[i];
     }
     if (has_hi) {
       uj_[mu_] = j;
       usg_[mu_] = -1.0;
+      ukey_[mu_] = key + 1;
       bu_[mu_++] = xp_[i] - hi;
     }
     return;
@@ -59,24 +64,36 @@ void ActiveSetBackend::add_unit_row(int i, double lo, double hi) {
   const int b = bidx_[i];  // Z's row of a basic variable: -K's row
   if (has_lo) {
     N_.row(m_).head(nz) = -K_.row(b).head(nz);
+    dkey_[m_] = key;
     bn_[m_++] = lo - xp_[i];
   }
   if (has_hi) {
     N_.row(m_).head(nz) = K_.row(b).head(nz);
+    dkey_[m_] = key + 1;
     bn_[m_++] = xp_[i] - hi;
   }
 }
 
 QpStatus ActiveSetBackend::goldfarb_idnani(int nz) {
-  // G = L L^T in place (Eigen's LLT on a view allocates nothing), then J = L^-T.
+  // G = L L^T in place (Eigen's LLT on a view allocates nothing).
   Eigen::Ref<Matrix> G = G_.topLeftCorner(nz, nz);
   Eigen::LLT<Eigen::Ref<Matrix>> llt(G);
   if (llt.info() != Eigen::Success) return QpStatus::Failed;
+  const bool hinted = settings_.active_set_hints && prev_ != nullptr && prev_->n_last_ > 0;
+  const QpStatus status = dual_iterations(nz, hinted);
+  // The hints change only the order in which violated constraints are added; at a degenerate
+  // vertex (a lower level held by Eq. 13 where the level above left it) that order can end in
+  // a step the rounding calls infeasible. Then the solve is redone in the most-violated order.
+  if (status == QpStatus::Solved || !hinted) return status;
+  return dual_iterations(nz, false);
+}
+
+QpStatus ActiveSetBackend::dual_iterations(int nz, bool hinted) {
+  const auto& L = G_;  // its lower triangle holds L
   // J = L^-T: column c of J is row c of X = L^-1, and L X = I gives, row after row,
   // X(c, :) = (e_c - sum_{k<c} L(c, k) X(k, :)) / L(c, c): axpys over the contiguous columns
   // of J already computed (vectorized; a dot-product back substitution is latency-bound and
   // 4x slower at these sizes, Eigen's blocked triangular solver slower still).
-  const auto& L = G;
   for (int c = 0; c < nz; ++c) {
     double* x = &J_(0, c);
     for (int i = 0; i < c; ++i) x[i] = 0.0;
@@ -98,23 +115,51 @@ QpStatus ActiveSetBackend::goldfarb_idnani(int nz) {
   for (int i = 0; i < m_all; ++i) is_active_[i] = 0;
   const int max_iter = settings_.max_iter;
   auto Jq = [&]() { return J_.topLeftCorner(nz, nz); };
+  // Hints: the constraints active at the level above's solution (a chained level), as
+  // constraints of this problem.
+  int n_hints = 0;
+  if (hinted) {
+    const ActiveSetBackend* src = prev_;
+    {
+      for (int c = 0; c < m_; ++c) c_of_key_[dkey_[c]] = c;
+      for (int k = 0; k < mu_; ++k) c_of_key_[ukey_[k]] = m_ + k;
+      for (int h = 0; h < src->n_last_; ++h) {
+        const int c = c_of_key_[src->last_keys_[h]];
+        if (c >= 0) hints_[n_hints++] = c;
+      }
+      for (int c = 0; c < m_; ++c) c_of_key_[dkey_[c]] = -1;
+      for (int k = 0; k < mu_; ++k) c_of_key_[ukey_[k]] = -1;
+    }
+  }
+  auto finish = [&]() {
+    for (int j = 0; j < q; ++j) last_keys_[j] = active_[j] < m_ ? dkey_[active_[j]] : ukey_[active_[j] - m_];
+    n_last_ = q;
+    return QpStatus::Solved;
+  };
+  n_last_ = 0;  // until this solve succeeds
 
   while (true) {
-    // Step 1: the most violated constraint.
+    // Step 1: a hinted violated constraint, else the most violated one.
     int p = -1;
     double worst = 0.0;
     slack_.head(m_).noalias() = N_.topLeftCorner(m_, nz) * y_.head(nz);
     slack_.head(m_) -= bn_.head(m_);
     for (int k = 0; k < mu_; ++k) slack_[m_ + k] = usg_[k] * y_[uj_[k]] - bu_[k];
-    for (int i = 0; i < m_all; ++i) {
-      if (is_active_[i]) continue;
-      const double s = slack_[i];
-      if (s < -feas_tol(i) && s < worst) {
-        worst = s;
-        p = i;
+    for (int h = 0; h < n_hints && p < 0; ++h) {
+      const int c = hints_[h];
+      if (!is_active_[c] && slack_[c] < -feas_tol(c)) p = c;
+    }
+    if (p < 0) {
+      for (int i = 0; i < m_all; ++i) {
+        if (is_active_[i]) continue;
+        const double s = slack_[i];
+        if (s < -feas_tol(i) && s < worst) {
+          worst = s;
+          p = i;
+        }
       }
     }
-    if (p < 0) return QpStatus::Solved;
+    if (p < 0) return finish();
     double u_p = 0.0;
     // Step 2: move until p is satisfied (full step) or an active constraint must go.
     while (true) {

@@ -52,6 +52,12 @@ struct QpSettings {
   /// Start from the previous tick's solution. Off by default: with ProxQP, warm starts across
   /// contact switches took more iterations and failed more often than cold starts (measured).
   bool warm_start = false;
+  /// activeset: a cascade's level (chain_after) first adds, among the violated constraints,
+  /// those active at the level above's solution, in their order, before searching for the most
+  /// violated one. Any violated constraint is a valid step of the dual method, so the solution
+  /// is the same; the search is shorter. (A hinted solve that fails is redone without hints;
+  /// hints from a back-end's own previous solve were measured slower on random states.)
+  bool active_set_hints = true;
 };
 
 }  // namespace legato
