@@ -44,3 +44,20 @@ def test_wbc_demo_prints_standing_solves(capsys):
     out = capsys.readouterr().out
     assert "stack S3" in out and "stack S1" in out
     assert out.count("status: OK") == 2
+
+
+def test_bench_wbc_compare_and_loop_commands(tmp_path, capsys):
+    """`legato bench wbc --compare --dump` and `legato bench loop`: the tables they print."""
+    from legato.cli import main
+
+    dump = tmp_path / "qps.bin"
+    assert main(["bench", "wbc", "--states", "80", "--duration", "0.5", "--compare", "--dump", str(dump)]) == 0
+    out = capsys.readouterr().out
+    assert out.count("cold (random states) tick") == 2 and out.count("warm (closed-loop trot") == 2
+    for kind in ("cold S1", "warm S1", "cold S3", "warm S3"):
+        assert f"{kind}, " in out and "failed 0," in out.split(f"{kind}, ")[1].split("\n")[0]
+    assert out.count("    DAQP ") == 4 and out.count("    quadprog ") == 4
+    assert dump.stat().st_size > 0
+    assert main(["bench", "loop", "--duration", "0.5", "--repeats", "1", "--stacks", "S1"]) == 0
+    out = capsys.readouterr().out
+    assert "S1    python yes" in out and "C++ loop x" in out

@@ -80,7 +80,7 @@ def bench_wbc_warm(robot: str = "hyq", stacks=("S1", "S3"), duration: float = 10
         res = sim.run(duration, CommandSchedule.constant("trot", vx=vx))
         c = res.arrays["controller"]
         col = res.columns["controller"].index
-        walk = res.t >= res.walk_start + 1.0  # at speed
+        walk = res.t >= res.walk_start + min(1.0, duration / 2)  # at speed
         tot, mod, wpg = (c[walk, col(k)] for k in ("time_total_us", "time_model_us", "time_wpg_us"))
         wbc, sol = c[walk, col("time_wbc_us")], c[walk, col("time_qp_solve_us")]
         pct = lambda v: np.percentile(v, [50, 99, 100])  # noqa: E731

@@ -3,7 +3,9 @@
     legato demo                      HyQ stands up and trots 10 s in MuJoCo; writes log + summary
     legato run --robot hyq --gait trot --vx 0.3 --duration 20 [--viewer] [--commands FILE]
     legato scenario NAME [--video]   one scenario: log, metrics, plots (and video) in runs/scenarios/
-    legato scenarios [--workers N]   every scenario and the terrain matrix, in parallel; results table
+    legato scenarios [--workers N] [--ray WHERE]   every scenario and the terrain matrix, in parallel
+                                     (processes, or tasks of a Ray cluster); results table
+    legato robustness [--robot R] [--stack S] [--ray WHERE]   the robustness battery
     legato robot init URDF [--srdf SRDF] -o PROFILE.toml    a profile generated from a URDF
     legato robot check PROFILE.toml  the profile's schema and physical checks
     legato wbc-demo                  one whole-body solve per stack on HyQ standing
