@@ -85,7 +85,7 @@ class Simulation:
         return f"Simulation(robot={self.robot!r}, stack={self.stack!r}, terrain={self.terrain.kind!r}, seed={self.seed})"
 
     def _run_cpp(self, n_ticks, stand_tick, walk_tick, report_every, pushes, schedule, command_row, cmd_log,
-                 logs, log, progress):
+                 logs, log, progress, events):
         """The ticks of run() in C++ (legato._core._SimLoop), events between segments as in the Python loop.
         Returns (ticks run, failure or None)."""
         from legato import _core
@@ -112,16 +112,9 @@ class Simulation:
             noise = np.zeros((0, 0))
         bias = np.ascontiguousarray(sens.gyro_bias, dtype=float)
         ring, ring_i = plant._commands, plant._command_i
-        state = schedule.state
         k, failure = 0, None
         while k < n_ticks:
-            if k == stand_tick:
-                ctrl.stand_up()
-            if pushes.next_tick is not None and k >= pushes.next_tick:
-                pushes.apply_due(plant, k)
-            if k >= walk_tick and schedule.next_time() <= (k - walk_tick) * dt + 1e-12:
-                schedule.apply_due(ctrl, (k - walk_tick) * dt)
-                command_row[:] = [state[c] for c in COMMAND_KEYS]
+            events(k)
             end = min(n_ticks, _schedule_tick(schedule, k, walk_tick, dt, n_ticks))
             if stand_tick > k:
                 end = min(end, stand_tick)
@@ -201,15 +194,9 @@ class Simulation:
         state = schedule.state
         command_row = np.array([state[c] for c in COMMAND_KEYS])  # the command in force
         failure = None
-        wall0 = time.perf_counter()
-        if use_cpp:
-            logs = {"ctrl_times": ctrl_times, "contacts": contacts_log, "total_col": total_col}
-            if log:
-                logs.update(controller=c_log, inputs=in_log, qpos=qpos_log, qvel=qvel_log, feet=feet_log,
-                            contact_forces=grf_log)
-            n_ticks, failure = self._run_cpp(n_ticks, stand_tick, walk_tick, report_every, pushes, schedule,
-                                             command_row, cmd_log if log else None, logs, log, progress)
-        for k in range(0 if not use_cpp else n_ticks, n_ticks):
+
+        def events(k):
+            """What happens at tick k before the sensors are read: both loops call this."""
             if k == stand_tick:
                 ctrl.stand_up()
             if pushes.next_tick is not None and k >= pushes.next_tick:
@@ -217,6 +204,17 @@ class Simulation:
             if k >= walk_tick and schedule.next_time() <= (k - walk_tick) * dt + 1e-12:
                 schedule.apply_due(ctrl, (k - walk_tick) * dt)
                 command_row[:] = [state[c] for c in COMMAND_KEYS]
+
+        wall0 = time.perf_counter()
+        if use_cpp:
+            logs = {"ctrl_times": ctrl_times, "contacts": contacts_log, "total_col": total_col}
+            if log:
+                logs.update(controller=c_log, inputs=in_log, qpos=qpos_log, qvel=qvel_log, feet=feet_log,
+                            contact_forces=grf_log)
+            n_ticks, failure = self._run_cpp(n_ticks, stand_tick, walk_tick, report_every, pushes, schedule,
+                                             command_row, cmd_log if log else None, logs, log, progress, events)
+        for k in range(0 if not use_cpp else n_ticks, n_ticks):
+            events(k)
             read_sensors()
             apply_torques(update(quat, gyro, q, dq, tau))
             if log:
