@@ -180,6 +180,12 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--compare", action="store_true",
                    help="wbc: the same QPs (every level, cold and warm) solved by DAQP and quadprog too")
     b.add_argument("--dump", metavar="FILE", help="wbc: write those QPs for the C++ legato_bench_qp (eiquadprog)")
+    b.add_argument("--bench-qp", metavar="EXE", default=None,
+                   help="wbc --compare: the C++ legato_bench_qp to run on the same QPs (Legato against eiquadprog; "
+                        "default: _build/cpp/legato_bench_qp when it is there)")
+    b.add_argument("--placo", action="store_true",
+                   help="wbc --compare: PlaCo's DynamicsSolver on the same states too (installed once in "
+                        "~/.cache/legato/placo-venv)")
     b.add_argument("--stacks", nargs="+", default=["S1", "S3"])
     b.add_argument("--repeats", type=int, default=3)
     b.set_defaults(func=tools.bench_command)

@@ -26,6 +26,25 @@ def wbc_demo_command(args) -> int:
     return 0
 
 
+def _bench_qp_cpp(qps, exe) -> None:
+    """The same QPs through the C++ legato_bench_qp (Legato against eiquadprog), when it is built."""
+    import pathlib
+    import subprocess
+    import tempfile
+
+    from legato.bench_qp import write_qps
+
+    path = pathlib.Path(exe) if exe else pathlib.Path("_build/cpp/legato_bench_qp")
+    if not path.exists():
+        print(f"(eiquadprog: no {path}; build the C++ benchmarks, e.g. with scripts/test.sh, or pass --bench-qp EXE)")
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        dump = pathlib.Path(tmp) / "qps.bin"
+        write_qps(qps, dump)
+        res = subprocess.run([str(path), str(dump)], capture_output=True, text=True)
+    print(res.stdout.rstrip() if res.returncode == 0 else f"legato_bench_qp failed: {res.stderr.strip()}")
+
+
 def bench_command(args) -> int:
     if args.what == "wbc":
         from legato.bench import bench_wbc, bench_wbc_warm, print_bench, print_bench_warm
@@ -42,6 +61,11 @@ def bench_command(args) -> int:
                 print(f"{len(qps)} QPs written to {args.dump} (legato_bench_qp {args.dump}: Legato and eiquadprog in C++)")
             if args.compare:
                 print_comparison(compare_solvers(qps))
+                _bench_qp_cpp(qps, args.bench_qp)
+                if args.placo:
+                    from legato.bench_placo import compare_placo
+
+                    compare_placo(args.states)
         return 0
     from legato.bench import bench_loop
 
