@@ -51,7 +51,7 @@ ActiveSetBackend::ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& 
       tmp_(Vector::Zero(n)),
       active_(n + 1, -1),
       is_active_(m_max_, 0),
-      M_(Matrix::Zero(n_eq, n)),
+      M_(RowMatrix::Zero(n_eq, n)),
       Kp_(RowMatrix::Zero(n, n)),
       cm_(Vector::Zero(n_eq)),
       pc_(n, 0),
@@ -229,14 +229,14 @@ bool ActiveSetBackend::eliminate_rows(const QpProblem& p, int row0, int nz0, int
   for (int k = 0; k < kmax; ++k) {
     int bi = k, bj = k;
     double best = -1.0;
-    for (int i = k; i < r; ++i) {
+    for (int i = k; i < r; ++i) {  // (branch-free: the pivots' order is unpredictable)
+      const double* row = &M_(i, 0);
       for (int j = k; j < nz0; ++j) {
-        const double a = std::abs(M_(i, j));
-        if (a > best) {
-          best = a;
-          bi = i;
-          bj = j;
-        }
+        const double a = std::abs(row[j]);
+        const bool gt = a > best;
+        best = gt ? a : best;
+        bi = gt ? i : bi;
+        bj = gt ? j : bj;
       }
     }
     if (k == 0) first = best;
@@ -299,12 +299,16 @@ bool ActiveSetBackend::eliminate_rows(const QpProblem& p, int row0, int nz0, int
     const int yj = pc_[rank + jj];
     nonbasic_[jj] = nonbasic0[yj];
     yidx_[nonbasic_[jj]] = jj;
-    for (int i = 0; i < r0; ++i) {
-      double s = K0(i, yj);
-      for (int b = 0; b < rank; ++b) s -= K0(i, pc_[b]) * Kp_(b, jj);
-      K_(i, jj) = s;
+    // K0_N' - K0_B' K', column by column (axpys over K0's contiguous columns).
+    double* kc = &K_(0, jj);
+    const double* k0y = &K0(0, yj);
+    for (int i = 0; i < r0; ++i) kc[i] = k0y[i];
+    for (int b = 0; b < rank; ++b) {
+      const double kb = Kp_(b, jj);
+      const double* k0b = &K0(0, pc_[b]);
+      for (int i = 0; i < r0; ++i) kc[i] -= k0b[i] * kb;
     }
-    for (int b = 0; b < rank; ++b) K_(r0 + b, jj) = Kp_(b, jj);
+    for (int b = 0; b < rank; ++b) kc[r0 + b] = Kp_(b, jj);
   }
   for (int i = 0; i < n_; ++i) bidx_[i] = -1;
   for (int b = 0; b < rank_; ++b) bidx_[basic_[b]] = b;

@@ -115,7 +115,7 @@ class ActiveSetBackend final : public QpBackend {
   std::vector<char> is_active_;
   const ActiveSetBackend* prev_ = nullptr;
   int shared_rows_ = 0;
-  Matrix M_;      // eliminate_rows: M (new rows x nz0), then its LU
+  RowMatrix M_;   // eliminate_rows: M (new rows x nz0), then its LU (row-major: the pivot search runs along rows)
   RowMatrix Kp_;  // K' (rank' x nz')
   Vector cm_;
   std::vector<int> pc_, free_, bidx_;  // its column permutation; the free variables; i -> its basic position
