@@ -337,3 +337,49 @@ def _dies_on_odd(job):
     if job % 2:
         os._exit(3)  # the worker process dies: Ray retries the task, then gives up
     return {"job": job, "ok": True}
+
+
+def test_replay_renders_what_the_run_showed(tmp_path, capsys):
+    """`legato replay`: a saved run's frame at a tick is the frame the live run rendered there
+    (the model rebuilt from the log's metadata, the logged state, float32 on disk); two runs
+    side by side; clear errors."""
+    from legato.cli import main
+    from legato.errors import InvalidParameterError
+    from legato.sim.plant import PlantOptions
+    from legato.sim.replay import ReplayScene, load_run
+
+    sim = Simulation("hyq", terrain={"kind": "blocks", "seed": 3}, plant=PlantOptions(payload_kg=5.0))
+    try:
+        live = mujoco.Renderer(sim.model, 120, 160)
+    except Exception as exc:  # no offscreen GL on this machine
+        pytest.skip(f"offscreen rendering unavailable: {exc}")
+    cam = mujoco.MjvCamera()
+    cam.type, cam.trackbodyid, cam.distance = mujoco.mjtCamera.mjCAMERA_TRACKING, sim.plant.root_body, 2.8
+    frames = {}
+
+    def grab(s, k):
+        if k in (500, 1700):  # after tick k's step: the state the log holds at tick k + 1
+            live.update_scene(s.data, cam)
+            frames[k + 1] = live.render().astype(float)
+
+    log = sim.run(1.0, CommandSchedule.constant("trot", vx=0.3), walk_start=1.0, viewer=grab)
+    path = log.save(tmp_path / "a.npz")
+    scene = ReplayScene(load_run(path))
+    assert scene.model.nbody == sim.model.nbody  # the payload box and the terrain are rebuilt
+    r = mujoco.Renderer(scene.model, 120, 160)
+    for k, img in frames.items():
+        assert scene.pose(log.t[k]) == k
+        r.update_scene(scene.data, cam)
+        diff = np.abs(r.render().astype(float) - img)
+        assert diff.mean() < 0.5, (k, diff.mean())
+        assert img.std() > 5.0  # not a blank frame
+    # the CLI: a log and a run directory side by side, then the errors
+    (tmp_path / "log.npz").write_bytes(path.read_bytes())
+    assert main(["replay", str(path), str(tmp_path), "--video", str(tmp_path / "ab.mp4"), "--fps", "10",
+                 "--start", "0.5", "--end", "1.5"]) == 0
+    assert "10 frames (1.0 s of 2 runs side by side)" in capsys.readouterr().out
+    assert (tmp_path / "ab.mp4").read_bytes()[4:8] == b"ftyp"
+    with pytest.raises(InvalidParameterError, match="no run log"):
+        load_run(tmp_path / "missing.npz")
+    assert main(["replay", str(path), "--web"]) == 2
+    assert "not built yet" in capsys.readouterr().err

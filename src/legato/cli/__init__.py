@@ -6,6 +6,7 @@
     legato scenarios [--workers N] [--ray WHERE]   every scenario and the terrain matrix, in parallel
                                      (processes, or tasks of a Ray cluster); results table
     legato robustness [--robot R] [--stack S] [--ray WHERE]   the robustness battery
+    legato replay RUN [RUN2 ...] [--video OUT.mp4 | --viewer]   a saved run rendered (side by side)
     legato robot init URDF [--srdf SRDF] -o PROFILE.toml    a profile generated from a URDF
     legato robot check PROFILE.toml  the profile's schema and physical checks
     legato wbc-demo                  one whole-body solve per stack on HyQ standing
@@ -18,6 +19,7 @@ import argparse
 import math
 import sys
 
+from legato.cli import replay as replay_cli
 from legato.cli import robot as robot_cli
 from legato.cli import robustness as robustness_cli
 from legato.cli import run as run_cli
@@ -166,6 +168,16 @@ def _parser() -> argparse.ArgumentParser:
     rc = ro_sub.add_parser("check", help="a profile's schema and physical checks (also run at every load)")
     rc.add_argument("profile", help="a robot name or a profile .toml")
     rc.set_defaults(func=robot_cli.check_command)
+    rp = sub.add_parser("replay", help="render saved runs (a .npz log or a run directory), one or side by side")
+    rp.add_argument("runs", nargs="+", help="run logs (.npz) or run directories holding log.npz")
+    rp.add_argument("--video", metavar="OUT", help="the MP4 to write (default runs/replay.mp4)")
+    rp.add_argument("--viewer", action="store_true", help="MuJoCo's viewer at real time (needs a display)")
+    rp.add_argument("--web", action="store_true", help="a web viewer (not built yet)")
+    rp.add_argument("--fps", type=int, default=30)
+    rp.add_argument("--start", type=float, default=0.0, help="from this time of the run [s]")
+    rp.add_argument("--end", type=float, default=None, help="to this time [s] (default: the shortest run's end)")
+    rp.add_argument("--speed", type=float, default=1.0, help="--viewer: playback speed (1: real time)")
+    rp.set_defaults(func=replay_cli.replay_command)
     w = sub.add_parser("wbc-demo", help="HyQ standing: one WBC solve per stack")
     w.add_argument("--robot", default="hyq")
     w.set_defaults(func=tools.wbc_demo_command)
