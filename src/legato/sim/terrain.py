@@ -38,7 +38,17 @@ _LIMITS = {
     ("slope", "angle"): (-30.0, 30.0),
     ("steps", "height"): (0.0, 0.2),
 }
-_COLOR = [0.55, 0.5, 0.45, 1.0]
+
+
+def _height_color(g) -> list:
+    """Terrain coloured by the height of its top (visual only): sand at the floor, through
+    ochre, to brown at 20 cm and above, so that blocks and steps stand out in videos."""
+    if g.type != mujoco.mjtGeom.mjGEOM_BOX:
+        return [0.62, 0.55, 0.42, 1.0]  # the heightfield: one colour (MuJoCo shades its relief)
+    top = float(g.pos[2] + g.size[2])
+    a = min(max(top / 0.2, 0.0), 1.0)
+    lo, hi = np.array([0.86, 0.78, 0.58]), np.array([0.45, 0.3, 0.18])
+    return [*(lo + a * (hi - lo)), 1.0]
 
 
 @dataclasses.dataclass
@@ -85,7 +95,7 @@ class Terrain:
         g.contype = 0
         g.conaffinity = 1
         g.friction = [0.8, 0.005, 0.0001]
-        g.rgba = _COLOR
+        g.rgba = _height_color(g)
         return g
 
     def _add_rough(self, spec) -> None:

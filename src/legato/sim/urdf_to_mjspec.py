@@ -97,6 +97,28 @@ class RobotSimModel:
     repaired_inertials: list[str]
 
 
+def _readable_scene(spec) -> None:
+    """What the eye needs and the physics never reads: a sky, a checker floor with a 0.5 m grid
+    (distances and speeds can be read off a video), a light that casts shadows and a headlight."""
+    sky = spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX, builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
+                           width=512, height=512)
+    sky.rgb1, sky.rgb2 = [0.42, 0.6, 0.8], [0.93, 0.95, 0.97]
+    grid = spec.add_texture(name="floor_grid", type=mujoco.mjtTexture.mjTEXTURE_2D,
+                            builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, width=512, height=512)
+    grid.rgb1, grid.rgb2 = [0.82, 0.84, 0.86], [0.7, 0.73, 0.76]
+    grid.mark, grid.markrgb = mujoco.mjtMark.mjMARK_EDGE, [0.45, 0.48, 0.52]
+    mat = spec.add_material(name="floor_grid")
+    mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "floor_grid"
+    mat.texrepeat = [1.0, 1.0]  # one checker square per texture: texuniform, 1 m per repeat
+    mat.texuniform = True
+    mat.reflectance = 0.05
+    spec.worldbody.add_light(pos=[1.0, -1.0, 5.0], dir=[-0.2, 0.2, -1.0], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
+                             castshadow=True, diffuse=[0.7, 0.7, 0.7], specular=[0.2, 0.2, 0.2])
+    spec.visual.headlight.ambient = [0.35, 0.35, 0.35]
+    spec.visual.headlight.diffuse = [0.35, 0.35, 0.35]
+    spec.visual.quality.shadowsize = 4096
+
+
 def build_spec(urdf_path: str | Path, joint_names: list[str], foot_names: list[str],
                options: SimModelOptions | None = None) -> tuple[mujoco.MjSpec, dict]:
     """The MjSpec of the robot on a floor, and a report of the repairs made."""
@@ -138,8 +160,9 @@ def build_spec(urdf_path: str | Path, joint_names: list[str], foot_names: list[s
         floor.friction = [opt.friction, 0.005, 0.0001]
         floor.contype = 0
         floor.conaffinity = 1
-        floor.rgba = [0.75, 0.78, 0.8, 1.0]
-        spec.worldbody.add_light(pos=[0, 0, 4], dir=[0, 0, -1], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
+        _readable_scene(spec)
+        floor.material = "floor_grid"
+        floor.rgba = [1.0, 1.0, 1.0, 1.0]
 
     found_joints = []
 
