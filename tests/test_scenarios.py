@@ -349,8 +349,9 @@ def test_replay_renders_what_the_run_showed(tmp_path, capsys):
     from legato.sim.replay import ReplayScene, load_run
 
     sim = Simulation("hyq", terrain={"kind": "blocks", "seed": 3}, plant=PlantOptions(payload_kg=5.0))
+    vis_model, _ = sim.plant.visual_model()
     try:
-        live = mujoco.Renderer(sim.model, 120, 160)
+        live = mujoco.Renderer(vis_model, 120, 160)
     except Exception as exc:  # no offscreen GL on this machine
         pytest.skip(f"offscreen rendering unavailable: {exc}")
     cam = mujoco.MjvCamera()
@@ -359,13 +360,14 @@ def test_replay_renders_what_the_run_showed(tmp_path, capsys):
 
     def grab(s, k):
         if k in (500, 1700):  # after tick k's step: the state the log holds at tick k + 1
-            live.update_scene(s.data, cam)
+            live.update_scene(s.plant.pose_visual(), cam)
             frames[k + 1] = live.render().astype(float)
 
     log = sim.run(1.0, CommandSchedule.constant("trot", vx=0.3), walk_start=1.0, viewer=grab)
     path = log.save(tmp_path / "a.npz")
     scene = ReplayScene(load_run(path))
     assert scene.model.nbody == sim.model.nbody  # the payload box and the terrain are rebuilt
+    assert scene.model.nmesh == vis_model.nmesh == 13  # HyQ's COLLADA meshes, drawn
     r = mujoco.Renderer(scene.model, 120, 160)
     for k, img in frames.items():
         assert scene.pose(log.t[k]) == k
@@ -383,3 +385,44 @@ def test_replay_renders_what_the_run_showed(tmp_path, capsys):
         load_run(tmp_path / "missing.npz")
     assert main(["replay", str(path), "--web"]) == 2
     assert "not built yet" in capsys.readouterr().err
+
+
+def test_visual_meshes_are_drawn_and_never_touch_the_physics(tmp_path, monkeypatch):
+    """The URDF's visual meshes (COLLADA converted once into the cache, keyed by SHA-1) live in a
+    second model for drawing: a run with video logs what the same run without video logs."""
+    from legato.sim import meshes
+    from legato.sim.video import VideoRecorder
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    runs = {}
+    for video in (False, True):
+        sim = Simulation("anymal_c", seed=4)
+        rec = None
+        if video:
+            try:
+                rec = VideoRecorder(sim, tmp_path / "v.mp4", fps=10, width=160, height=120)
+            except Exception as exc:  # no offscreen GL on this machine
+                pytest.skip(f"offscreen rendering unavailable: {exc}")
+        runs[video] = sim.run(0.8, CommandSchedule.constant("trot", vx=0.3), walk_start=1.0, viewer=rec)
+        if rec is not None:
+            assert rec.close().stat().st_size > 1000 and rec.frames == 18
+    a, b = runs[False], runs[True]
+    for k in ("qpos", "contact_forces", "inputs"):
+        assert np.array_equal(a.arrays[k], b.arrays[k]), k
+    m, _ = sim.plant.visual_model()
+    assert m.nmesh > 20 and sim.model.nmesh == 0  # drawn meshes; the physics has primitives only
+    drawn = [g for g in range(m.ngeom) if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH]
+    assert all(m.geom_contype[g] == 0 and m.geom_conaffinity[g] == 0 and m.geom_group[g] == 2 for g in drawn)
+    cached = sorted((tmp_path / "cache" / "legato" / "meshes").glob("*.stl"))
+    assert cached  # ANYmal's .dae files, converted
+    # the cache is keyed by the file's content, and a broken file is skipped with a warning
+    dae = tmp_path / "broken.dae"
+    dae.write_text("<COLLADA>not a mesh</COLLADA>")
+    with pytest.warns(UserWarning, match="cannot convert"):
+        assert meshes.mesh_file(dae) is None
+    src = meshes.resolve_mesh("package://example-robot-data/robots/hyq_description/meshes/trunk/trunk.dae",
+                              sim.profile.urdf)
+    assert src is not None and src.exists()
+    first = meshes.mesh_file(src)
+    assert first.parent == tmp_path / "cache" / "legato" / "meshes" and meshes.mesh_file(src) == first
+    assert meshes.resolve_mesh("package://no_such_package/x.dae", sim.profile.urdf) is None

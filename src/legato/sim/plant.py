@@ -14,7 +14,7 @@ import mujoco
 import numpy as np
 
 from legato._checks import check_number, from_dict
-from legato.errors import InvalidParameterError
+from legato.errors import InvalidParameterError, ModelError
 from legato.robots import RobotProfile
 from legato.sim.sensors import SensorNoise, Sensors
 from legato.sim.terrain import Terrain
@@ -106,6 +106,7 @@ class Plant:
         self.rng = np.random.default_rng(self.seed)
         self.options = plant or PlantOptions()
         opts = options or SimModelOptions.from_profile(profile)
+        self._model_options, self._user_hook = opts, spec_hook
         self.sim: RobotSimModel = build_model(profile.urdf, self.joint_names, profile.feet, opts,
                                               spec_hook=self._hook(spec_hook))
         self.model = self.sim.model
@@ -181,6 +182,28 @@ class Plant:
                 break
             d.qpos[2] += -dist.min() + 1e-4
             mujoco.mj_forward(m, d)
+
+    def visual_model(self) -> tuple:
+        """(MjModel, MjData) for drawing this plant with the URDF's visual meshes: the same bodies,
+        joints, terrain and payload, the meshes as drawn-only geoms (legato.sim.meshes). Built on
+        first use; pose it with `pose_visual` (the physics model is never touched)."""
+        if getattr(self, "_visual", None) is None:
+            opts = dataclasses.replace(self._model_options, visual_meshes=True)
+            vis = build_model(self.profile.urdf, self.joint_names, self.profile.feet, opts,
+                              spec_hook=self._hook(self._user_hook))
+            if vis.model.nq != self.model.nq:
+                raise ModelError("the visual model's joints differ from the physics model's")
+            self._visual = (vis.model, mujoco.MjData(vis.model), vis)
+        return self._visual[0], self._visual[1]
+
+    def pose_visual(self, qpos=None):
+        """The visual model at the physics model's state (or at `qpos`, MuJoCo's order); returns its MjData."""
+        model, data = self.visual_model()
+        data.qpos[:] = self.data.qpos if qpos is None else qpos
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_comPos(model, data)  # the tracking camera looks at the subtree's CoM
+        mujoco.mj_camlight(model, data)
+        return data
 
     # ------------------------------------------------------------------ the seam
     def read_sensors(self) -> tuple:

@@ -2,8 +2,9 @@
 looked at afterwards (`legato replay RUN [RUN2] --video out.mp4 | --viewer`).
 
 The MuJoCo model is rebuilt from the log's metadata (robot, terrain, start, plant options: the
-payload box, the floor's friction); each frame sets the logged qpos (float32 on disk: 7
-significant digits) and runs MuJoCo's kinematics (and the CoMs and cameras), nothing else. Two runs side by side: the
+payload box, the floor's friction), with the URDF's visual meshes (Plant.visual_model); each
+frame sets the logged qpos (float32 on disk: 7 significant digits) and runs MuJoCo's kinematics
+(and the CoMs and cameras), nothing else. Two runs side by side: the
 frames of each, at the same times, next to each other (e.g. S1 against S3, before against
 after).
 """
@@ -50,8 +51,9 @@ class ReplayScene:
         self.log = log
         self.plant = Plant(profile, list(model.joint_names), terrain=meta.get("terrain"), start=meta.get("start", "lying"),
                            plant=plant_opts)
-        self.model, self.data = self.plant.model, self.plant.data
+        self.model, self.data = self.plant.visual_model()  # the URDF's meshes, drawn
         self.qpos = log.arrays["qpos"].astype(float)
+        self._full = self.plant.data.qpos.copy()
 
     @property
     def duration(self) -> float:
@@ -62,10 +64,8 @@ class ReplayScene:
         k = int(np.clip(np.searchsorted(self.log.t, t), 0, len(self.log.t) - 1))
         q = self.qpos[k].copy()
         q[3:7] /= np.linalg.norm(q[3:7])
-        self.data.qpos[self.plant.qpos_order] = q
-        mujoco.mj_kinematics(self.model, self.data)
-        mujoco.mj_comPos(self.model, self.data)  # the tracking camera looks at the subtree's CoM
-        mujoco.mj_camlight(self.model, self.data)
+        self._full[self.plant.qpos_order] = q
+        self.plant.pose_visual(self._full)
         return k
 
 
@@ -87,7 +87,7 @@ def replay_video(paths, out, fps: int = 30, width: int = 640, height: int = 360,
         renderers.append(mujoco.Renderer(s.model, height, width))
         cam = mujoco.MjvCamera()
         cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-        cam.trackbodyid = s.plant.root_body
+        cam.trackbodyid = s.plant.root_body  # (the visual model's bodies are the physics model's)
         cam.distance, cam.elevation, cam.azimuth = 2.8, -18.0, 125.0
         cameras.append(cam)
     out = Path(out)

@@ -43,6 +43,10 @@ class SimModelOptions:
     floor: bool = True
     #: effort limits by joint name [N m] that replace the URDF's (a profile's torque_limit)
     effort_limits: dict | None = None
+    #: The URDF's visual meshes as drawn-only geoms (legato.sim.meshes), the collision geoms then
+    #: hidden (group 3). For rendering models only: videos and replays build one beside the
+    #: physics model, whose results it never touches.
+    visual_meshes: bool = False
 
     @classmethod
     def from_profile(cls, profile) -> SimModelOptions:
@@ -153,7 +157,7 @@ def build_spec(urdf_path: str | Path, joint_names: list[str], foot_names: list[s
     spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
     spec.visual.global_.offwidth = 1280
     spec.visual.global_.offheight = 720
-    report = {"replaced_meshes": [], "dropped_inertials": [], "repaired_inertials": []}
+    report = {"replaced_meshes": [], "dropped_inertials": [], "repaired_inertials": [], "visual_meshes": 0}
 
     if opt.floor:
         floor = spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 0.05])
@@ -216,6 +220,8 @@ def build_spec(urdf_path: str | Path, joint_names: list[str], foot_names: list[s
                 geom.pos = pos
                 geom.quat = _quat_wxyz(R)
                 _robot_geom(geom, opt)
+        if opt.visual_meshes:
+            _add_visuals(spec, body, link, Path(urdf_path), report)
         if name in foot_names:
             body.add_site(name=f"{name}_site", size=[0.01, 0, 0])
             has_sphere = any(
@@ -296,6 +302,38 @@ def build_spec(urdf_path: str | Path, joint_names: list[str], foot_names: list[s
                         objtype=mujoco.mjtObj.mjOBJ_ACTUATOR, objname=f"{jn}_motor")
     report["joint_names"] = list(joint_names)
     return spec, report
+
+
+def _add_visuals(spec, body, link, urdf_path: Path, report: dict) -> None:
+    """The link's <visual> meshes as geoms that are drawn and never collide (group 2)."""
+    from legato.sim.meshes import mesh_file, resolve_mesh
+
+    added = 0
+    for v in link.findall("visual"):
+        g = v.find("geometry")
+        shape = g[0] if g is not None and len(g) else None
+        if shape is None or shape.tag != "mesh":
+            continue
+        src = resolve_mesh(shape.get("filename", ""), urdf_path)
+        f = mesh_file(src) if src is not None else None
+        if f is None:
+            continue
+        mesh_name = f"vis_{report['visual_meshes']}"
+        m = spec.add_mesh(name=mesh_name, file=str(f))
+        m.scale = _floats(shape.get("scale") or "1 1 1", 3)
+        pos, R = _origin(v.find("origin"))
+        geom = body.add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname=mesh_name, pos=pos, quat=_quat_wxyz(R))
+        geom.contype = geom.conaffinity = 0
+        geom.group = 2
+        geom.mass = 0.0
+        color = v.find("material/color")
+        geom.rgba = _floats(color.get("rgba"), 4) if color is not None else [0.35, 0.37, 0.4, 1.0]
+        report["visual_meshes"] += 1
+        added += 1
+    if added:
+        for geom in body.geoms:
+            if geom.contype == 1:
+                geom.group = 3  # collision geoms: hidden where the meshes are drawn
 
 
 def _robot_geom(geom, opt: SimModelOptions) -> None:

@@ -22,7 +22,17 @@ class VideoRecorder:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.every = max(1, int(round(1.0 / (fps * sim.dt))))
-        self.renderer = mujoco.Renderer(sim.model, height, width)
+        # Drawn from a second model with the URDF's visual meshes, posed at the physics state each
+        # frame (the physics model, and so the run, stays exactly as without video).
+        try:
+            model, _ = sim.plant.visual_model()
+            self._pose = sim.plant.pose_visual
+        except Exception as exc:  # meshes that cannot be had: the physics model's primitives
+            import warnings
+
+            warnings.warn(f"video: drawing the collision primitives ({type(exc).__name__}: {exc})", stacklevel=2)
+            model, self._pose = sim.model, (lambda: sim.data)
+        self.renderer = mujoco.Renderer(model, height, width)
         self.camera = mujoco.MjvCamera()
         self.camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
         self.camera.trackbodyid = sim.plant.root_body
@@ -37,7 +47,7 @@ class VideoRecorder:
     def __call__(self, sim, k: int) -> None:
         if k % self.every:
             return
-        self.renderer.update_scene(sim.data, self.camera)
+        self.renderer.update_scene(self._pose(), self.camera)
         self.writer.send(np.ascontiguousarray(self.renderer.render()))
         self.frames += 1
 
