@@ -7,7 +7,15 @@ from legato.sim.plant import Disturbance, PlantOptions
 from legato.sim.runner import CommandPoint, CommandSchedule, Simulation, cpp_loop_available
 from legato.sim.sensors import SensorNoise
 
-pytestmark = pytest.mark.skipif(not cpp_loop_available(), reason="this build has no C++ simulation loop")
+
+def test_this_build_has_the_cpp_loop():
+    """MuJoCo is a build requirement (its headers), so every build has the C++ loop, and the
+    loaded MuJoCo is the version of its headers (`mujoco>=4.0,<5` at run time may differ: then
+    this fails, and loop="auto" falls back to the Python loop)."""
+    from legato import _core
+
+    assert _core._MUJOCO_LOOP_VERSION > 0, "built without MuJoCo's headers"
+    assert cpp_loop_available(), "the loaded MuJoCo is not the version of the headers"
 
 
 def schedule():
