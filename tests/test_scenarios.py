@@ -375,6 +375,25 @@ def test_replay_renders_what_the_run_showed(tmp_path, capsys):
         diff = np.abs(r.render().astype(float) - img)
         assert diff.mean() < 0.5, (k, diff.mean())
         assert img.std() > 5.0  # not a blank frame
+    # overlays: true and estimated contact forces (arrows from the feet, 1 m per weight), the
+    # support polygon, swing references, the command
+    k = scene.pose(log.t[1700])
+    r.update_scene(scene.data, cam)
+    n0 = r.scene.ngeom
+    scene.overlay(r.scene, k)
+    added = [r.scene.geoms[i] for i in range(n0, r.scene.ngeom)]
+    arrows = [g for g in added if g.type == mujoco.mjtGeom.mjGEOM_ARROW]
+    f = log.arrays["contact_forces"][k].reshape(4, 3)
+    loaded = [i for i in range(4) if np.linalg.norm(f[i]) > 1.0]
+    assert len(arrows) >= 2 * len(loaded) >= 4  # true and estimated, per loaded foot
+    weight = scene.model.body_subtreemass[scene.plant.root_body] * 9.81
+    lengths = np.array([g.size[2] for g in arrows])
+    for i in loaded:  # each loaded foot's true force has its arrow, 1 m per weight
+        assert np.abs(lengths - np.linalg.norm(f[i]) / weight).min() < 1e-3
+    from legato.sim.replay import replay_video
+
+    with pytest.raises(InvalidParameterError, match="unknown overlays"):
+        replay_video([path], tmp_path / "x.mp4", overlays=("sparkles",))
     # the CLI: a log and a run directory side by side, then the errors
     (tmp_path / "log.npz").write_bytes(path.read_bytes())
     assert main(["replay", str(path), str(tmp_path), "--video", str(tmp_path / "ab.mp4"), "--fps", "10",

@@ -177,6 +177,9 @@ def _parser() -> argparse.ArgumentParser:
     rp.add_argument("--start", type=float, default=0.0, help="from this time of the run [s]")
     rp.add_argument("--end", type=float, default=None, help="to this time [s] (default: the shortest run's end)")
     rp.add_argument("--speed", type=float, default=1.0, help="--viewer: playback speed (1: real time)")
+    rp.add_argument("--overlays", default="forces,estimates,support,footholds,command",
+                    help="comma-separated: forces (true contact forces), estimates (Eq. 18's), support "
+                         "(polygon of the feet in contact), footholds (swing references), command; none for none")
     rp.set_defaults(func=replay_cli.replay_command)
     w = sub.add_parser("wbc-demo", help="HyQ standing: one WBC solve per stack")
     w.add_argument("--robot", default="hyq")

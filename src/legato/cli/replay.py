@@ -33,7 +33,8 @@ def replay_command(args) -> int:
                 t = args.start + (time.perf_counter() - wall0) * args.speed
         return 0
     out = args.video or "runs/replay.mp4"
-    res = replay_video(args.runs, out, fps=args.fps, start=args.start, end=args.end)
+    overlays = () if args.overlays in ("", "none") else tuple(o.strip() for o in args.overlays.split(","))
+    res = replay_video(args.runs, out, fps=args.fps, start=args.start, end=args.end, overlays=overlays)
     print(f"{res['frames']} frames ({res['duration']:.1f} s of {len(args.runs)} run"
           f"{'s side by side' if len(args.runs) > 1 else ''}) written to {res['path']}")
     return 0
