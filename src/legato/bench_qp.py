@@ -69,10 +69,11 @@ def record_qps(robot: str = "hyq", stacks=("S1", "S3"), n_cold: int = 200, warm_
 def _daqp_form(a: dict):
     n = a["g"].size
     A = np.vstack([a["A"], a["C"]])
-    hi = np.concatenate([np.minimum(a["ub"], 1e30), a["b"], np.minimum(a["u"], 1e30)])
-    lo = np.concatenate([np.maximum(a["lb"], -1e30), a["b"], np.maximum(a["l"], -1e30)])
-    hi[np.abs(hi) >= INF] = 1e30 * np.sign(hi[np.abs(hi) >= INF])
-    lo[np.abs(lo) >= INF] = 1e30 * np.sign(lo[np.abs(lo) >= INF])
+    hi = np.concatenate([a["ub"], a["b"], a["u"]])
+    lo = np.concatenate([a["lb"], a["b"], a["l"]])
+    for v in (hi, lo):  # Legato's NO_BOUND (or inf) is DAQP's 1e30
+        far = np.abs(v) >= INF
+        v[far] = 1e30 * np.sign(v[far])
     sense = np.zeros(hi.size, dtype=np.int32)
     sense[n:n + a["b"].size] = 5  # equalities
     sense[:n][a["lb"] == a["ub"]] = 5  # fixed variables

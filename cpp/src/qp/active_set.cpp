@@ -78,7 +78,7 @@ bool ActiveSetBackend::chain_after(const QpBackend* prev, int shared_rows) {
 
 QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
   iterations_ = 0;
-  if (!eliminate_incremental(p)) return QpStatus::PrimalInfeasible;
+  if (!eliminate_equalities(p)) return QpStatus::PrimalInfeasible;
   const int nz = nz_;
   const int r = rank_;
   if (p.has_least_squares) {
@@ -190,7 +190,7 @@ void ActiveSetBackend::reduce_gradient() {
   }
 }
 
-bool ActiveSetBackend::eliminate_incremental(const QpProblem& p) {
+bool ActiveSetBackend::eliminate_equalities(const QpProblem& p) {
   for (int i = 0; i < n_; ++i) fixed_[i] = p.lb[i] == p.ub[i];
   if (prev_ != nullptr) {
     const ActiveSetBackend& q = *prev_;

@@ -48,11 +48,12 @@ class ActiveSetBackend final : public QpBackend {
   void reduced_cost_least_squares(const QpProblem& p);
   // a = Z^T tmp = tmp_N - K^T tmp_B.
   void reduce_gradient();
-  // The same, from prev_'s elimination of the first shared_rows_ rows (its last problem's):
-  // x = xp0 + Z0 y, and the new rows R x = b_R become M y = c with M = R Z0 = R_N0 - R_B0 K0,
-  // c = b_R - R xp0, of which a full-pivoting LU (in place, no allocation) picks basic
-  // coordinates among y: the composition keeps Z's form [-K; I] on (B0 + B', N').
-  bool eliminate_incremental(const QpProblem& p);
+  // x = x_p + Z y spans the solutions of A x = b with the fixed variables (lb = ub) at their
+  // value, Z = [-K; I] on (basic, non-basic). From scratch, all rows are eliminated on the
+  // free variables; a chained level (prev_) starts from prev_'s elimination of the first
+  // shared_rows_ rows, x = xp0 + Z0 y, and eliminates the new rows R x = b_R as M y = c with
+  // M = R Z0 = R_N0 - R_B0 K0, c = b_R - R xp0 (eliminate_rows).
+  bool eliminate_equalities(const QpProblem& p);
   // Eliminates rows [row0, n_eq) of p.A x = p.b on x = xp0 + Z0 y, Z0 = [-K0; I] on
   // (basic0[0..r0), nonbasic0[0..nz0)).
   bool eliminate_rows(const QpProblem& p, int row0, int nz0, int r0, const int* nonbasic0, const int* basic0,

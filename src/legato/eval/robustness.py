@@ -238,13 +238,17 @@ def _safe_run(trial):
     try:
         return run_trial(trial)
     except Exception as exc:  # a trial's error is a result, not the battery's end
-        return {"check": trial.check, "robot": trial.robot, "stack": trial.stack, "seed": trial.seed,
-                "params": dict(trial.params), "ok": False, "error": f"{type(exc).__name__}: {exc}"}
+        return _error_record(trial, f"{type(exc).__name__}: {exc}")
 
 
 def _lost(trial, exc) -> dict:
+    """The record of a trial whose worker was lost (Ray retried it and gave up)."""
+    return _error_record(trial, f"worker lost: {type(exc).__name__}: {exc}")
+
+
+def _error_record(trial, error: str) -> dict:
     return {"check": trial.check, "robot": trial.robot, "stack": trial.stack, "seed": trial.seed,
-            "params": dict(trial.params), "ok": False, "error": f"worker lost: {type(exc).__name__}: {exc}"}
+            "params": dict(trial.params), "ok": False, "error": error}
 
 
 def run_battery(robots, stacks, quick: bool = False, workers: int | None = None, checks=None, progress=None,

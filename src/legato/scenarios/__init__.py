@@ -256,15 +256,17 @@ def _worker(args):
     try:
         return run_scenario(sc, out_dir, video=video)
     except Exception as exc:  # a scenario that crashes is reported, the others go on
-        return {"scenario": sc.name, "robot": sc.robot, "stack": sc.stack, "terrain": sc.terrain.get("kind"),
-                "error": f"{type(exc).__name__}: {exc}"}
+        return _error_record(sc, f"{type(exc).__name__}: {exc}")
 
 
 def _lost(job, exc) -> dict:
     """The record of a scenario whose worker was lost (Ray retried it and gave up)."""
-    sc = job[0]
+    return _error_record(job[0], f"worker lost: {type(exc).__name__}: {exc}")
+
+
+def _error_record(sc: Scenario, error: str) -> dict:
     return {"scenario": sc.name, "robot": sc.robot, "stack": sc.stack, "terrain": sc.terrain.get("kind"),
-            "error": f"worker lost: {type(exc).__name__}: {exc}"}
+            "error": error}
 
 
 def run_many(scenarios: list[Scenario], out_dir="runs/scenarios", workers: int | None = None, video=False,

@@ -148,14 +148,10 @@ def replay_video(paths, out, fps: int = 30, width: int = 640, height: int = 360,
     if not 0.0 <= start < stop:
         raise InvalidParameterError(f"replay times must satisfy 0 <= start < end <= the run's length, got "
                                     f"start={start}, end={stop}")
-    renderers, cameras = [], []
-    for s in scenes:
-        renderers.append(mujoco.Renderer(s.model, height, width))
-        cam = mujoco.MjvCamera()
-        cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-        cam.trackbodyid = s.plant.root_body  # (the visual model's bodies are the physics model's)
-        cam.distance, cam.elevation, cam.azimuth = 2.8, -18.0, 125.0
-        cameras.append(cam)
+    from legato.sim.video import tracking_camera
+
+    renderers = [mujoco.Renderer(s.model, height, width) for s in scenes]
+    cameras = [tracking_camera(s.plant.root_body) for s in scenes]  # (the visual model's bodies are the physics')
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     writer = imageio_ffmpeg.write_frames(str(out), (width * len(scenes), height), fps=fps, quality=6,

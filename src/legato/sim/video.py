@@ -10,7 +10,16 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-__all__ = ["VideoRecorder"]
+__all__ = ["VideoRecorder", "tracking_camera"]
+
+
+def tracking_camera(body: int) -> mujoco.MjvCamera:
+    """The videos' camera: it follows `body` (the robot's root) from behind and to its left."""
+    cam = mujoco.MjvCamera()
+    cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+    cam.trackbodyid = body
+    cam.distance, cam.elevation, cam.azimuth = 2.8, -18.0, 125.0
+    return cam
 
 
 class VideoRecorder:
@@ -33,12 +42,7 @@ class VideoRecorder:
             warnings.warn(f"video: drawing the collision primitives ({type(exc).__name__}: {exc})", stacklevel=2)
             model, self._pose = sim.model, (lambda: sim.data)
         self.renderer = mujoco.Renderer(model, height, width)
-        self.camera = mujoco.MjvCamera()
-        self.camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-        self.camera.trackbodyid = sim.plant.root_body
-        self.camera.distance = 2.8
-        self.camera.elevation = -18.0
-        self.camera.azimuth = 125.0
+        self.camera = tracking_camera(sim.plant.root_body)
         self.writer = imageio_ffmpeg.write_frames(str(self.path), (width, height), fps=fps, quality=6,
                                                   macro_block_size=8)
         self.writer.send(None)
