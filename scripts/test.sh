@@ -14,6 +14,12 @@ if ! ldconfig -p | grep -q "libEGL_mesa.so.0" && command -v apt-get >/dev/null &
   (apt-get update -qq && apt-get install -y -qq libegl1 libgl1-mesa-dri >/dev/null) || echo "note: EGL not installed; the video test will be skipped"
 fi
 
+# The web viewer's test opens the page in headless Chromium, from Debian's packages; installed
+# only if missing and apt-get can (without it that one test is skipped, and says why).
+if ! command -v chromium >/dev/null && command -v apt-get >/dev/null && [ "$(id -u)" = 0 ]; then
+  (apt-get update -qq && apt-get install -y -qq chromium >/dev/null) || echo "note: chromium not installed; the web viewer's browser test will be skipped"
+fi
+
 # Lint (pyproject.toml's [tool.ruff]).
 ruff check src tests benchmarks scripts
 

@@ -402,13 +402,14 @@ def test_replay_renders_what_the_run_showed(tmp_path, capsys):
     assert (tmp_path / "ab.mp4").read_bytes()[4:8] == b"ftyp"
     with pytest.raises(InvalidParameterError, match="no run log"):
         load_run(tmp_path / "missing.npz")
-    assert main(["replay", str(path), "--web"]) == 2
-    assert "not built yet" in capsys.readouterr().err
+    assert main(["replay", str(path), str(path), "--web"]) == 2
+    assert "--web shows one run" in capsys.readouterr().err
 
 
 def test_visual_meshes_are_drawn_and_never_touch_the_physics(tmp_path, monkeypatch):
     """The URDF's visual meshes (COLLADA converted once into the cache, keyed by SHA-1) live in a
-    second model for drawing: a run with video logs what the same run without video logs."""
+    second model for drawing: a run with video (and its overlays) logs what the same run without
+    video logs."""
     from legato.sim import meshes
     from legato.sim.video import VideoRecorder
 
@@ -419,7 +420,8 @@ def test_visual_meshes_are_drawn_and_never_touch_the_physics(tmp_path, monkeypat
         rec = None
         if video:
             try:
-                rec = VideoRecorder(sim, tmp_path / "v.mp4", fps=10, width=160, height=120)
+                rec = VideoRecorder(sim, tmp_path / "v.mp4", fps=10, width=160, height=120,
+                                    overlays=("forces", "estimates", "support", "footholds", "swing", "command"))
             except Exception as exc:  # no offscreen GL on this machine
                 pytest.skip(f"offscreen rendering unavailable: {exc}")
         runs[video] = sim.run(0.8, CommandSchedule.constant("trot", vx=0.3), walk_start=1.0, viewer=rec)

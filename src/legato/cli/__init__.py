@@ -1,12 +1,12 @@
 """The `legato` command.
 
     legato demo                      HyQ stands up and trots 10 s in MuJoCo; writes log + summary
-    legato run --robot hyq --gait trot --vx 0.3 --duration 20 [--viewer] [--commands FILE]
+    legato run --robot hyq --gait trot --vx 0.3 --duration 20 [--viewer | --web] [--commands FILE]
     legato scenario NAME [--video]   one scenario: log, metrics, plots (and video) in runs/scenarios/
     legato scenarios [--workers N] [--ray WHERE]   every scenario and the terrain matrix, in parallel
                                      (processes, or tasks of a Ray cluster); results table
     legato robustness [--robot R] [--stack S] [--ray WHERE]   the robustness battery
-    legato replay RUN [RUN2 ...] [--video OUT.mp4 | --viewer]   a saved run rendered (side by side)
+    legato replay RUN [RUN2 ...] [--video OUT.mp4 | --viewer | --web]   saved runs rendered (side by side)
     legato robot init URDF [--srdf SRDF] -o PROFILE.toml    a profile generated from a URDF
     legato robot check PROFILE.toml  the profile's schema and physical checks
     legato wbc-demo                  one whole-body solve per stack on HyQ standing
@@ -109,7 +109,8 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--roll", type=_number, default=None, help="base roll offset [rad] (default 0)")
     r.add_argument("--pitch", type=_number, default=None, help="base pitch offset [rad] (default 0)")
     r.add_argument("--height", type=_number, default=None, help="base height [m] (default: the profile's)")
-    r.add_argument("--duration", type=_seconds, default=20.0, help="walking time [s], after the stand-up")
+    r.add_argument("--duration", type=_seconds, default=None,
+                   help="walking time [s], after the stand-up (default 20; with --web 3600)")
     r.add_argument("--walk-start", type=_time, default=3.0,
                    help="when walking starts [s] (stand-up before)")
     r.add_argument("--commands", help="command sequence file (.toml or .json; times after the walk start); "
@@ -124,6 +125,13 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--payload", type=_non_negative, default=0.0, help="mass on the trunk [kg], unknown to the controller")
     r.add_argument("--log", help="log path: .npz (default runs/ROBOT_STACK_TIME.npz) or a folder for CSV")
     r.add_argument("--viewer", action="store_true", help="MuJoCo's interactive viewer (needs a display)")
+    r.add_argument("--web", action="store_true",
+                   help="a live view with teleop in the browser (viser: pip install 'legato[web]'); no display needed")
+    r.add_argument("--host", default="127.0.0.1",
+                   help="--web: the address to listen on (default 127.0.0.1, this machine only; 0.0.0.0: every "
+                        "network, with no authentication)")
+    r.add_argument("--port", type=int, default=8080, help="--web: the port (default 8080)")
+    r.add_argument("--rate", type=_positive, default=1.0, help="--web: simulated seconds per wall second (default 1)")
     r.add_argument("--quiet", action="store_true")
     r.set_defaults(func=run_cli.run_command)
     sc = sub.add_parser("scenario", help="run one scenario (the paper's experiments as data)")
@@ -131,6 +139,9 @@ def _parser() -> argparse.ArgumentParser:
     sc.add_argument("--list", action="store_true")
     sc.add_argument("--out", default="runs/scenarios")
     sc.add_argument("--video", action="store_true", help="MP4 from MuJoCo's offscreen renderer")
+    sc.add_argument("--overlays", default="none",
+                    help="--video: overlays to draw, comma-separated (forces, estimates, support, footholds, swing, "
+                         "command; all; default none)")
     sc.add_argument("--duration", type=_seconds, help="shorten to this walking time [s]")
     sc.add_argument("--stack", type=_stack)
     sc.set_defaults(func=scenarios_cli.scenario_command)
@@ -172,14 +183,17 @@ def _parser() -> argparse.ArgumentParser:
     rp.add_argument("runs", nargs="+", help="run logs (.npz) or run directories holding log.npz")
     rp.add_argument("--video", metavar="OUT", help="the MP4 to write (default runs/replay.mp4)")
     rp.add_argument("--viewer", action="store_true", help="MuJoCo's viewer at real time (needs a display)")
-    rp.add_argument("--web", action="store_true", help="a web viewer (not built yet)")
+    rp.add_argument("--web", action="store_true", help="in the browser (viser), with play, pause and a time slider")
+    rp.add_argument("--host", default="127.0.0.1", help="--web: the address to listen on (default 127.0.0.1)")
+    rp.add_argument("--port", type=int, default=8080, help="--web: the port (default 8080)")
     rp.add_argument("--fps", type=int, default=30)
     rp.add_argument("--start", type=float, default=0.0, help="from this time of the run [s]")
     rp.add_argument("--end", type=float, default=None, help="to this time [s] (default: the shortest run's end)")
-    rp.add_argument("--speed", type=float, default=1.0, help="--viewer: playback speed (1: real time)")
-    rp.add_argument("--overlays", default="forces,estimates,support,footholds,command",
+    rp.add_argument("--speed", type=float, default=1.0, help="--viewer, --web: playback speed (1: real time)")
+    rp.add_argument("--overlays", default="all",
                     help="comma-separated: forces (true contact forces), estimates (Eq. 18's), support "
-                         "(polygon of the feet in contact), footholds (swing references), command; none for none")
+                         "(polygon of the feet in contact), footholds (swing references), swing (their paths "
+                         "since lift-off), command; all (default) or none")
     rp.set_defaults(func=replay_cli.replay_command)
     w = sub.add_parser("wbc-demo", help="HyQ standing: one WBC solve per stack")
     w.add_argument("--robot", default="hyq")

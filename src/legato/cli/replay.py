@@ -1,4 +1,4 @@
-"""`legato replay RUN [RUN ...] [--video OUT.mp4] [--viewer]`: renders saved runs."""
+"""`legato replay RUN [RUN ...] [--video OUT.mp4] [--viewer] [--web]`: renders saved runs."""
 from __future__ import annotations
 
 import os
@@ -8,11 +8,20 @@ from legato.errors import InvalidParameterError
 
 def replay_command(args) -> int:
     import legato.sim  # noqa: F401  (sets MUJOCO_GL for a headless machine before MuJoCo renders)
+    from legato.sim.overlays import parse_overlays
     from legato.sim.replay import ReplayScene, load_run, replay_video
 
+    overlays = parse_overlays(args.overlays)
     if args.web:
-        raise InvalidParameterError("--web is not built yet (issue 13): use --video, or --viewer on a machine "
-                                    "with a display")
+        if len(args.runs) != 1:
+            raise InvalidParameterError("--web shows one run; --video puts several side by side")
+        from legato.sim.web import WebReplay
+
+        view = WebReplay(args.runs[0], host=args.host, port=args.port, speed=args.speed, start=args.start,
+                         overlays=overlays)
+        print(f"legato replay --web: open {view.url} (Ctrl-C stops)", flush=True)
+        view.run()
+        return 0
     if args.viewer:
         if len(args.runs) != 1:
             raise InvalidParameterError("--viewer shows one run; --video puts several side by side")
@@ -33,7 +42,6 @@ def replay_command(args) -> int:
                 t = args.start + (time.perf_counter() - wall0) * args.speed
         return 0
     out = args.video or "runs/replay.mp4"
-    overlays = () if args.overlays in ("", "none") else tuple(o.strip() for o in args.overlays.split(","))
     res = replay_video(args.runs, out, fps=args.fps, start=args.start, end=args.end, overlays=overlays)
     print(f"{res['frames']} frames ({res['duration']:.1f} s of {len(args.runs)} run"
           f"{'s side by side' if len(args.runs) > 1 else ''}) written to {res['path']}")

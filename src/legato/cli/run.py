@@ -104,8 +104,17 @@ def run_command(args) -> int:
         values = {name: getattr(args, name) for name in MOTION_OPTIONS}
         values["gait"] = values["gait"] or "trot"
         schedule = CommandSchedule([CommandPoint(t=0.0, walk=True, **{k: v for k, v in values.items() if v is not None})])
+    web = getattr(args, "web", False)
+    if web and args.viewer:
+        raise InvalidParameterError("--viewer and --web cannot be combined (one view at a time)")
+    if web and args.commands:
+        raise InvalidParameterError("--web takes its commands from the page; --commands cannot be combined with it")
+    if web and args.log:
+        raise InvalidParameterError("--web runs without a log (a live session has no planned length); drop --log")
+    if args.duration is None:
+        args.duration = 3600.0 if web else 20.0
     out = Path(args.log) if args.log else Path("runs") / f"{args.robot}_{args.stack}_{int(time.time())}.npz"
-    if not args.viewer:
+    if not (args.viewer or web):
         check_writable(out)
     if args.viewer:
         if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
@@ -129,6 +138,8 @@ def run_command(args) -> int:
 
     if args.viewer:
         return _run_viewer(sim, schedule, args)
+    if web:
+        return _run_web(sim, args)
     if not quiet:
         conditions = "".join([f", friction {plant.friction:g}" if plant.friction else "",
                               f", controller friction {args.mu:g}" if getattr(args, "mu", None) else "",
@@ -157,53 +168,36 @@ def _run_viewer(sim, schedule, args) -> int:  # pragma: no cover - needs a displ
     safe mode, once the robot is upright or lying still)."""
     import mujoco.viewer
 
-    from legato.errors import StateError
-    from legato.locomotion import command
+    from legato.locomotion import envelope
+    from legato.sim.teleop import Teleop
 
-    # The key callback runs on the viewer's thread and only edits this dict; the simulation
+    # The key callback runs on the viewer's thread and only edits the Teleop; the simulation
     # loop applies it (the viewer keeps its callback until exit: it must not hold the robot).
-    state = {"vx": args.vx or 0.0, "vy": args.vy or 0.0, "wz": args.yaw_rate or 0.0, "gait": None,
-             "action": None, "changed": False}
+    teleop = Teleop(envelope(sim.profile), gait=args.gait or "trot")
+    teleop.set(vx=args.vx or 0.0, vy=args.vy or 0.0, yaw_rate=args.yaw_rate or 0.0)
+    gaits = teleop.envelope["gaits"]
 
     def key(keycode):
-        step = 0.05
-        moves = {265: ("vx", step), 264: ("vx", -step), 263: ("vy", step), 262: ("vy", -step),
-                 ord(","): ("wz", 0.1), ord("."): ("wz", -0.1)}
+        moves = {265: dict(vx=0.05), 264: dict(vx=-0.05), 263: dict(vy=0.05), 262: dict(vy=-0.05),
+                 ord(","): dict(yaw_rate=0.1), ord("."): dict(yaw_rate=-0.1)}
+        actions = {ord("D"): "damp", ord("P"): "passive", ord("U"): "stand_up"}
+        c = ord(chr(keycode).upper()) if 0 < keycode < 256 else keycode
         if keycode in moves:
-            name, delta = moves[keycode]
-            state[name] += delta
+            teleop.nudge(**moves[keycode])
         elif keycode == ord(" "):
-            state.update(vx=0.0, vy=0.0, wz=0.0)
-        elif keycode in (ord("T"), ord("t")):
-            state["gait"] = "trot"
-        elif keycode in (ord("C"), ord("c")):
-            state["gait"] = "crawl"
-        elif keycode in (ord("D"), ord("d")):
-            state["action"] = "damp"
-        elif keycode in (ord("P"), ord("p")):
-            state["action"] = "passive"
-        elif keycode in (ord("U"), ord("u")):
-            state["action"] = "stand_up"
-        state["changed"] = True
+            teleop.stop()
+        elif c == ord("T") and "trot" in gaits:
+            teleop.set_gait("trot")
+        elif c == ord("C") and "crawl" in gaits:
+            teleop.set_gait("crawl")
+        elif c in actions:
+            teleop.request(actions[c])
 
     with mujoco.viewer.launch_passive(sim.model, sim.data, key_callback=key) as v:
         wall0 = time.perf_counter()
 
         def sync(s, k):
-            if state["changed"]:
-                state["changed"] = False
-                s.ctrl.set_command(command(state["vx"], state["vy"], state["wz"]))
-                if state["gait"]:
-                    s.ctrl.set_gait(state["gait"])
-                    state["gait"] = None
-                if state["action"]:
-                    action, state["action"] = state["action"], None
-                    try:
-                        getattr(s.ctrl, action)()
-                        if action == "stand_up":
-                            s.ctrl.start_walking()
-                    except StateError as exc:
-                        print(f"legato: {exc}", file=sys.stderr)
+            teleop.apply(s.ctrl)
             if k % 16 == 0:
                 v.sync()
                 lag = k * s.dt - (time.perf_counter() - wall0)
@@ -216,6 +210,20 @@ def _run_viewer(sim, schedule, args) -> int:  # pragma: no cover - needs a displ
             sim.run(args.duration, schedule, walk_start=args.walk_start, log=False, viewer=sync)
         except KeyboardInterrupt:
             pass
+    return 0
+
+
+def _run_web(sim, args) -> int:
+    """`legato run --web`: the simulation at real time (times --rate), viewed and driven from a browser."""
+    from legato.sim.web import WebRun
+
+    initial = {"gait": args.gait, "vx": args.vx, "vy": args.vy, "yaw_rate": args.yaw_rate, "roll": args.roll,
+               "pitch": args.pitch, "height": args.height}
+    view = WebRun(sim, host=args.host, port=args.port, rate=args.rate, initial=initial)
+    print(f"legato run --web: {sim.robot}, stack {sim.stack}, seed {args.seed}: open {view.url} "
+          f"(Ctrl-C stops; {args.duration:g} s of walking at most)", flush=True)
+    t = view.run(args.duration, walk_start=args.walk_start)
+    print(f"legato run --web: stopped at t {t:.1f} s, mode {sim.ctrl.mode.name.lower()}", flush=True)
     return 0
 
 

@@ -21,7 +21,9 @@ def scenario_command(args) -> int:
     if args.stack:
         sc.stack = args.stack.upper()
     print(f"scenario {sc.name}: {sc.description}", flush=True)
-    m = run_scenario(sc, args.out, video=args.video)
+    from legato.sim.overlays import parse_overlays
+
+    m = run_scenario(sc, args.out, video=args.video, overlays=parse_overlays(args.overlays))
     print(f"  distance {m['distance_m']:.2f} m, falls {m['falls']}, velocity error vx {m['velocity_error']['vx']:.3f} m/s, "
           f"controller {m['controller_us']['median']:.1f} us median, real-time factor {m['real_time_factor']:.1f}")
     if sc.table3:

@@ -199,9 +199,10 @@ def _versions() -> dict:
 
 
 def run_scenario(scenario: Scenario | str, out_dir: str | Path | None = "runs/scenarios", video: bool = False,
-                 plots: bool = True, save_log: bool = True) -> dict:
+                 plots: bool = True, save_log: bool = True, overlays=()) -> dict:
     """Runs a scenario; writes its run directory (log, metrics, plots, video, the scenario file and
-    the software versions) when `out_dir` is given. Returns the metrics."""
+    the software versions) when `out_dir` is given. Returns the metrics. `overlays`: drawn in the
+    video (legato.sim.overlays.OVERLAYS); the run is the same with or without them."""
     from legato.eval.metrics import compute_metrics, table3_markdown
     from legato.locomotion import make_locomotion
     from legato.sim.runner import CommandPoint, CommandSchedule, Disturbance, SensorNoise, Simulation
@@ -224,7 +225,7 @@ def run_scenario(scenario: Scenario | str, out_dir: str | Path | None = "runs/sc
         if video:
             from legato.sim.video import VideoRecorder
 
-            recorder = VideoRecorder(sim, run_dir / "video.mp4")
+            recorder = VideoRecorder(sim, run_dir / "video.mp4", overlays=overlays)
     t0 = time.perf_counter()
     try:
         log = sim.run(sc.duration, CommandSchedule(points), walk_start=sc.walk_start, viewer=recorder,

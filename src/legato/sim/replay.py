@@ -16,6 +16,7 @@ import mujoco
 import numpy as np
 
 from legato.errors import InvalidParameterError
+from legato.sim.overlays import OVERLAYS, draw_mjv, overlay_shapes, swing_trails
 from legato.sim.runlog import RunLog
 
 __all__ = ["load_run", "ReplayScene", "replay_video"]
@@ -59,68 +60,26 @@ class ReplayScene:
     def duration(self) -> float:
         return float(self.log.t[-1])
 
-    #: Overlays drawn by `overlay`: true contact forces (green), Eq. 18's estimates (orange),
-    #: the support polygon of the feet in detected contact (white), the swing feet's references
-    #: (blue dots) and the commanded planar velocity from the trunk (red, 2 s of it). Forces: 1 m
-    #: per the robot's weight.
-    OVERLAYS = ("forces", "estimates", "support", "footholds", "command")
+    #: The overlays `overlay` draws (legato.sim.overlays): true contact forces (green), Eq. 18's
+    #: estimates (orange), the support polygon (white), the swing feet's references (blue dots)
+    #: and their paths since lift-off (light blue), the commanded planar velocity (red, 2 s of
+    #: it). Forces: 1 m per the robot's weight.
+    OVERLAYS = OVERLAYS
+
+    def shapes(self, k: int, which=OVERLAYS) -> list:
+        """Tick k's overlays as shapes (legato.sim.overlays.Shape), in W."""
+        log, nf = self.log, len(self.log.meta["feet"])
+        c, cols = log.arrays["controller"], log.columns["controller"]
+        col = {n: i for i, n in enumerate(cols)}
+        weight = float(self.model.body_subtreemass[self.plant.root_body]) * 9.81
+        cmd = log.arrays["command"][k] if "command" in log.arrays else None
+        trails = swing_trails(c, cols, self.qpos, k) if "swing" in which else None
+        return overlay_shapes(which, c[k], col, log.arrays["feet"][k].reshape(nf, 3), log.arrays["contact_forces"][k],
+                              self.qpos[k], cmd, weight, trails)
 
     def overlay(self, scene, k: int, which=OVERLAYS) -> None:
         """Adds tick k's overlays to an mjvScene (after Renderer.update_scene)."""
-        log, nf = self.log, len(self.log.meta["feet"])
-        c, cols = log.arrays["controller"][k], log.columns["controller"]
-        col = {n: i for i, n in enumerate(cols)}
-        feet = log.arrays["feet"][k].reshape(nf, 3).astype(float)
-        base = self.qpos[k, :3]
-        scale = 1.0 / (float(self.model.body_subtreemass[self.plant.root_body]) * 9.81)  # 1 m = the weight
-
-        def connector(kind, p0, p1, rgba, width):
-            if scene.ngeom >= scene.maxgeom or np.linalg.norm(np.asarray(p1) - np.asarray(p0)) < 1e-6:
-                return
-            g = scene.geoms[scene.ngeom]
-            mujoco.mjv_initGeom(g, kind, np.zeros(3), np.zeros(3), np.zeros(9), np.asarray(rgba, dtype=np.float32))
-            mujoco.mjv_connector(g, kind, width, np.asarray(p0, float), np.asarray(p1, float))
-            scene.ngeom += 1
-
-        def dot(p, rgba, r=0.015):
-            if scene.ngeom >= scene.maxgeom:
-                return
-            g = scene.geoms[scene.ngeom]
-            mujoco.mjv_initGeom(g, mujoco.mjtGeom.mjGEOM_SPHERE, np.array([r, 0, 0]), np.asarray(p, float),
-                                np.eye(3).ravel(), np.asarray(rgba, dtype=np.float32))
-            scene.ngeom += 1
-
-        arrow = mujoco.mjtGeom.mjGEOM_ARROW
-        if "forces" in which:
-            f = log.arrays["contact_forces"][k].reshape(nf, 3).astype(float)
-            for i in range(nf):
-                connector(arrow, feet[i], feet[i] + scale * f[i], [0.1, 0.75, 0.2, 0.9], 0.012)
-        if "estimates" in which and "force_estimate_0_x" in col:
-            for i in range(nf):
-                fe = np.array([c[col[f"force_estimate_{i}_{a}"]] for a in "xyz"], dtype=float)
-                connector(arrow, feet[i], feet[i] + scale * fe, [1.0, 0.55, 0.1, 0.7], 0.02)
-        stance = [i for i in range(nf) if c[col.get(f"contact_detected_{i}", 0)] > 0.5] if nf else []
-        if "support" in which and len(stance) >= 2:
-            pts = feet[stance]
-            centre = pts.mean(axis=0)
-            order = np.argsort(np.arctan2(pts[:, 1] - centre[1], pts[:, 0] - centre[0]))
-            ring = pts[order]
-            for a, b in zip(ring, np.roll(ring, -1, axis=0), strict=True):
-                if len(ring) == 2 and a is ring[-1]:
-                    break
-                connector(mujoco.mjtGeom.mjGEOM_CAPSULE, a, b, [1.0, 1.0, 1.0, 0.8], 0.006)
-        if "footholds" in which and "foot_reference_0_x" in col:
-            for i in range(nf):
-                if c[col[f"leg_phase_{i}"]] > 0.5:  # in swing
-                    ref = base + np.array([c[col[f"foot_reference_{i}_{a}"]] for a in "xyz"], dtype=float)
-                    dot(ref, [0.2, 0.4, 1.0, 0.9])
-        if "command" in which and "command" in log.arrays:
-            cmd = log.arrays["command"][k]
-            w, x, y, z = self.qpos[k, 3:7]
-            yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-            v = np.array([cmd[0] * np.cos(yaw) - cmd[1] * np.sin(yaw), cmd[0] * np.sin(yaw) + cmd[1] * np.cos(yaw), 0.0])
-            top = base + np.array([0.0, 0.0, 0.25])
-            connector(arrow, top, top + 2.0 * v, [0.9, 0.15, 0.15, 0.9], 0.02)
+        draw_mjv(scene, self.shapes(k, which))
 
     def pose(self, t: float) -> int:
         """Poses the model at the logged tick nearest to time t [s]; returns the tick."""

@@ -23,10 +23,20 @@ def tracking_camera(body: int) -> mujoco.MjvCamera:
 
 
 class VideoRecorder:
-    """A `viewer` callback for Simulation.run that renders a tracking camera at `fps`."""
+    """A `viewer` callback for Simulation.run that renders a tracking camera at `fps`, with
+    `overlays` (legato.sim.overlays.OVERLAYS; none by default)."""
 
-    def __init__(self, sim, path, fps: int = 30, width: int = 640, height: int = 360):
+    def __init__(self, sim, path, fps: int = 30, width: int = 640, height: int = 360, overlays=()):
         import imageio_ffmpeg
+
+        from legato.errors import InvalidParameterError
+        from legato.sim.overlays import OVERLAYS, LiveOverlays
+
+        unknown = set(overlays) - set(OVERLAYS)
+        if unknown:
+            raise InvalidParameterError(f"unknown overlays {sorted(unknown)}; known: {list(OVERLAYS)}")
+        self.overlays = tuple(overlays)
+        self.live = LiveOverlays(sim) if self.overlays else None
 
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -49,9 +59,15 @@ class VideoRecorder:
         self.frames = 0
 
     def __call__(self, sim, k: int) -> None:
+        if self.live is not None and k % 10 == 0 and "swing" in self.overlays:
+            self.live.sample(k)  # the swing trails' points
         if k % self.every:
             return
         self.renderer.update_scene(self._pose(), self.camera)
+        if self.live is not None:
+            from legato.sim.overlays import draw_mjv
+
+            draw_mjv(self.renderer.scene, self.live.shapes(k, self.overlays))
         self.writer.send(np.ascontiguousarray(self.renderer.render()))
         self.frames += 1
 
