@@ -263,6 +263,10 @@ def test_web_replay_shows_the_logged_states(tmp_path):
             assert np.allclose(view.scene.root.position, [-ref.qpos[k, 0], -ref.qpos[k, 1], 0.0])
         drawn = {o for o, _ in view.scene._overlays}
         assert {"forces", "estimates", "support", "command"} <= drawn
+        view.speed.value = 4.0
+        view.t = 0.0
+        view.run(loop=False)  # plays to the end and stops (the server with it)
+        assert view.t > view.replay.duration
     finally:
         view.server.stop()
     with pytest.raises(InvalidParameterError, match="start must be within the run"):

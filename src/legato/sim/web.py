@@ -555,17 +555,19 @@ class WebReplay:
     def run(self, loop: bool = True) -> None:
         """Plays until Ctrl-C (from the start again at the end when `loop`)."""
         frame = 1.0 / FPS
+        last = time.perf_counter()
         try:
             while not self.quit.is_set():
                 wall = time.perf_counter()
                 self.show(self.t)
-                if self.playing.value:
-                    self.t += frame * float(self.speed.value)
+                if self.playing.value:  # by the wall time that passed: real time even when a frame is slow
+                    self.t += (wall - last) * float(self.speed.value)
                     if self.t > self.replay.duration:
                         if not loop:
                             break
                         self.t = 0.0
                     self.time.value = round(self.t, 2)
+                last = wall
                 time.sleep(max(0.0, frame - (time.perf_counter() - wall)))
         except KeyboardInterrupt:
             pass
