@@ -147,6 +147,8 @@ def test_web_options_are_checked(tmp_path, capsys):
     assert "--viewer and --web cannot be combined" in capsys.readouterr().err
     assert main(["run", "--web", "--log", str(tmp_path / "x.npz")]) == 2
     assert "--web runs without a log" in capsys.readouterr().err
+    assert main(["run", "--web", "--overlays", "forces,sparkles"]) == 2
+    assert "unknown overlays ['sparkles']" in capsys.readouterr().err
     assert main(["replay", str(tmp_path / "none.npz"), "--web"]) == 2
     assert "no run log at" in capsys.readouterr().err
 

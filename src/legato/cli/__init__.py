@@ -132,6 +132,9 @@ def _parser() -> argparse.ArgumentParser:
                         "network, with no authentication)")
     r.add_argument("--port", type=int, default=8080, help="--web: the port (default 8080)")
     r.add_argument("--rate", type=_positive, default=1.0, help="--web: simulated seconds per wall second (default 1)")
+    r.add_argument("--overlays", default="all",
+                   help="--viewer, --web: overlays to draw, comma-separated (forces, estimates, support, footholds, "
+                        "swing, command; all, the default; none)")
     r.add_argument("--quiet", action="store_true")
     r.set_defaults(func=run_cli.run_command)
     sc = sub.add_parser("scenario", help="run one scenario (the paper's experiments as data)")
@@ -190,7 +193,7 @@ def _parser() -> argparse.ArgumentParser:
     rp.add_argument("--start", type=float, default=0.0, help="from this time of the run [s]")
     rp.add_argument("--end", type=float, default=None, help="to this time [s] (default: the shortest run's end)")
     rp.add_argument("--speed", type=float, default=1.0, help="--viewer, --web: playback speed (1: real time)")
-    rp.add_argument("--overlays", default="all",
+    rp.add_argument("--overlays", default="all",  # --video, --viewer, --web
                     help="comma-separated: forces (true contact forces), estimates (Eq. 18's), support "
                          "(polygon of the feet in contact), footholds (swing references), swing (their paths "
                          "since lift-off), command; all (default) or none")

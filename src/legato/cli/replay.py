@@ -36,7 +36,11 @@ def replay_command(args) -> int:
         with mujoco.viewer.launch_passive(scene.model, scene.data) as v:
             wall0 = time.perf_counter()
             while v.is_running() and t <= t_end:
-                scene.pose(t)
+                k = scene.pose(t)
+                if overlays:
+                    with v.lock():
+                        v.user_scn.ngeom = 0
+                        scene.overlay(v.user_scn, k, overlays)
                 v.sync()
                 time.sleep(1.0 / 60.0)
                 t = args.start + (time.perf_counter() - wall0) * args.speed

@@ -113,6 +113,9 @@ def run_command(args) -> int:
         raise InvalidParameterError("--web runs without a log (a live session has no planned length); drop --log")
     if args.duration is None:
         args.duration = 3600.0 if web else 20.0
+    from legato.sim.overlays import parse_overlays
+
+    parse_overlays(getattr(args, "overlays", "all"))  # checked before anything runs
     out = Path(args.log) if args.log else Path("runs") / f"{args.robot}_{args.stack}_{int(time.time())}.npz"
     if not (args.viewer or web):
         check_writable(out)
@@ -196,9 +199,20 @@ def _run_viewer(sim, schedule, args) -> int:  # pragma: no cover - needs a displ
     with mujoco.viewer.launch_passive(sim.model, sim.data, key_callback=key) as v:
         wall0 = time.perf_counter()
 
+        from legato.sim.overlays import LiveOverlays, draw_mjv, parse_overlays
+
+        overlays = parse_overlays(getattr(args, "overlays", "all"))
+        live = LiveOverlays(sim) if overlays else None
+
         def sync(s, k):
             teleop.apply(s.ctrl)
+            if live is not None and k % 10 == 0:
+                live.sample(k)  # the swing trails' points
             if k % 16 == 0:
+                if live is not None:
+                    with v.lock():
+                        v.user_scn.ngeom = 0
+                        draw_mjv(v.user_scn, live.shapes(k, overlays))
                 v.sync()
                 lag = k * s.dt - (time.perf_counter() - wall0)
                 if lag > 0:
@@ -219,7 +233,10 @@ def _run_web(sim, args) -> int:
 
     initial = {"gait": args.gait, "vx": args.vx, "vy": args.vy, "yaw_rate": args.yaw_rate, "roll": args.roll,
                "pitch": args.pitch, "height": args.height}
-    view = WebRun(sim, host=args.host, port=args.port, rate=args.rate, initial=initial)
+    from legato.sim.overlays import parse_overlays
+
+    view = WebRun(sim, host=args.host, port=args.port, rate=args.rate, initial=initial,
+                  overlays=parse_overlays(getattr(args, "overlays", "all")))
     print(f"legato run --web: {sim.robot}, stack {sim.stack}, seed {args.seed}: open {view.url} "
           f"(Ctrl-C stops; {args.duration:g} s of walking at most)", flush=True)
     t = view.run(args.duration, walk_start=args.walk_start)
