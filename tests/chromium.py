@@ -57,7 +57,8 @@ class Browser:
              "--no-first-run", "--disable-dev-shm-usage", f"--user-data-dir={self._profile}",
              f"--remote-debugging-port={port}", "--remote-debugging-address=127.0.0.1",
              f"--window-size={width},{height}", "about:blank"],
-            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env={**os.environ, "DBUS_SESSION_BUS_ADDRESS": ""})
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env={**os.environ, "DBUS_SESSION_BUS_ADDRESS": ""},
+            start_new_session=True)  # its own process group: close() ends the GPU and renderer processes too
         wait_port(port, timeout, self.proc)
         pages = []
         end = time.time() + timeout
@@ -112,12 +113,21 @@ class Browser:
         return iio.imread(io.BytesIO(png))[..., :3], png
 
     def close(self) -> None:
+        """Ends every process of the browser (its GPU and renderer processes outlive the first)."""
+        import signal
+
         try:
             self.ws.close()
         finally:
-            self.proc.terminate()
             try:
+                os.killpg(self.proc.pid, signal.SIGTERM)
                 self.proc.wait(10)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
+            except (ProcessLookupError, subprocess.TimeoutExpired):
+                pass
+            time.sleep(0.5)
+            try:
+                os.killpg(self.proc.pid, signal.SIGKILL)  # whatever is left of the group
+            except ProcessLookupError:
+                pass
+            self.proc.wait()
             shutil.rmtree(self._profile, ignore_errors=True)
