@@ -41,3 +41,44 @@ def test_cli(tmp_path, capsys):
     assert "| friction |" in (out / "results.md").read_text()
     assert main(["robustness", "--robot", "spot"]) == 2
     assert "unknown robots ['spot']" in capsys.readouterr().err
+
+
+def test_controller_settings_reach_every_trial_and_are_checked(monkeypatch, capsys, tmp_path):
+    """`--set KEY=VALUE` (legato run, legato robustness): the overrides build every controller of a
+    trial; an unknown key or a wrong type is a typed error before anything runs."""
+    import argparse
+
+    import legato.locomotion as loco
+    from legato.cli import _setting, main, overrides
+    from legato.errors import InvalidParameterError, UnknownNameError
+    from legato.eval.robustness import Trial, run_trial
+
+    assert _setting("torque_limits=true") == ("torque_limits", True)
+    assert _setting("max_stride = 0.3") == ("max_stride", 0.3)
+    with pytest.raises(argparse.ArgumentTypeError, match="KEY=VALUE"):
+        _setting("torque_limits")
+    with pytest.raises(argparse.ArgumentTypeError, match="true, false or a number"):
+        _setting("torque_limits=maybe")
+    with pytest.raises(UnknownNameError, match="bogus"):
+        overrides("hyq", [("bogus", 1.0)])
+    with pytest.raises(InvalidParameterError, match="--set torque_limits"):
+        overrides("hyq", [("torque_limits", 0.5)])
+    assert main(["robustness", "--robot", "hyq", "--set", "bogus=1", "--out", str(tmp_path)]) == 2
+    assert "bogus" in capsys.readouterr().err
+    built = []
+    real = loco.make_locomotion
+
+    def spy(*a, **kw):
+        built.append(real(*a, **kw))
+        return built[-1]
+
+    monkeypatch.setattr(loco, "make_locomotion", spy)
+    trial = Trial("twists", "hyq", "S1", 1, (("vx", 0.1), ("vy", 0.0), ("yaw_rate", 0.0), ("duration", 0.3)),
+                  overrides=(("torque_limits", True),))
+    rec = run_trial(trial)
+    assert rec["overrides"] == {"torque_limits": True}
+    assert built and all(c.parameters.torque_limits for c in built)
+    monkeypatch.undo()
+    assert main(["run", "--duration", "0.3", "--walk-start", "0.5", "--set", "torque_limits=true",
+                 "--log", str(tmp_path / "run.npz")]) == 0
+    assert "torque_limits = True" in capsys.readouterr().out

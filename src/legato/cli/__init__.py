@@ -5,7 +5,7 @@
     legato scenario NAME [--video]   one scenario: log, metrics, plots (and video) in runs/scenarios/
     legato scenarios [--workers N] [--ray WHERE]   every scenario and the terrain matrix, in parallel
                                      (processes, or tasks of a Ray cluster); results table
-    legato robustness [--robot R] [--stack S] [--ray WHERE]   the robustness battery
+    legato robustness [--robot R] [--stack S] [--ray WHERE] [--set K=V]   the robustness battery
     legato replay RUN [RUN2 ...] [--video OUT.mp4 | --viewer | --web]   saved runs rendered (side by side)
     legato robot init URDF [--srdf SRDF] -o PROFILE.toml    a profile generated from a URDF
     legato robot check PROFILE.toml  the profile's schema and physical checks
@@ -66,6 +66,42 @@ def _seed(text: str) -> int:
     if value < 0:
         raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {text!r}")
     return value
+
+
+def _setting(text: str) -> tuple:
+    """--set KEY=VALUE: a LocomotionParameters field and its value (true/false, an integer or a
+    number); the key and the value's type are checked against the controller when it is built."""
+    key, sep, value = text.partition("=")
+    key, value = key.strip(), value.strip()
+    if not sep or not key or not value:
+        raise argparse.ArgumentTypeError(f"expected KEY=VALUE (e.g. torque_limits=true), got {text!r}")
+    low = value.lower()
+    if low in ("true", "false"):
+        return key, low == "true"
+    try:
+        return key, int(value)
+    except ValueError:
+        pass
+    try:
+        return key, float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{key}: expected true, false or a number, got {value!r}") from None
+
+
+def overrides(robot: str, settings) -> dict:
+    """--set's settings as make_locomotion overrides, checked on `robot`'s controller: an unknown
+    key or a value of the wrong type is an error that names it."""
+    from legato.errors import InvalidParameterError
+    from legato.locomotion import make_locomotion
+
+    out = dict(settings or [])
+    for key, value in out.items():
+        try:
+            make_locomotion(robot, **{key: value})
+        except TypeError:
+            raise InvalidParameterError(f"--set {key}: a value of another type is expected (a number, or "
+                                        f"true/false for a switch), got {value!r}") from None
+    return out
 
 
 def _stack(name: str) -> str:
@@ -132,6 +168,8 @@ def _parser() -> argparse.ArgumentParser:
                         "network, with no authentication)")
     r.add_argument("--port", type=int, default=8080, help="--web: the port (default 8080)")
     r.add_argument("--rate", type=_positive, default=1.0, help="--web: simulated seconds per wall second (default 1)")
+    r.add_argument("--set", dest="settings", type=_setting, action="append", metavar="KEY=VALUE",
+                   help="a controller parameter (LocomotionParameters), e.g. --set torque_limits=true; repeatable")
     r.add_argument("--overlays", default="all",
                    help="--viewer, --web: overlays to draw, comma-separated (forces, estimates, support, footholds, "
                         "swing, command; all, the default; none)")
@@ -168,6 +206,8 @@ def _parser() -> argparse.ArgumentParser:
     rb.add_argument("--ray", metavar="WHERE", default=None,
                     help="run each trial as a Ray task: local, auto or a cluster's address (see `legato scenarios`)")
     rb.add_argument("--out", default="runs/robustness")
+    rb.add_argument("--set", dest="settings", type=_setting, action="append", metavar="KEY=VALUE",
+                    help="a controller parameter for every trial, e.g. --set torque_limits=true; repeatable")
     rb.set_defaults(func=robustness_cli.robustness_command)
     ro = sub.add_parser("robot", help="robot profiles: init (from a URDF), check")
     ro_sub = ro.add_subparsers(dest="robot_cmd", required=True, parser_class=_Parser)

@@ -41,11 +41,18 @@ def robustness_command(args) -> int:
         line = f"[{bar:<{width}}] {done}/{total}  {rec['robot']} {rec['stack']} {rec['check']} {rec['params'] or ''} {mark}"
         print(("\r" if sys.stdout.isatty() else "") + line[:150], end="" if sys.stdout.isatty() else "\n", flush=True)
 
+    from legato.cli import overrides
+
+    settings = {}
+    for r in robots:
+        settings = overrides(r, getattr(args, "settings", None))
     report = run_battery(robots, stacks, quick=args.quick, workers=args.workers, checks=selected, progress=progress,
-                         ray=args.ray)
+                         ray=args.ray, overrides=settings)
     if sys.stdout.isatty():
         print()
     table = results_markdown(report)
+    if settings:
+        table = "controller settings: " + ", ".join(f"{k} = {v}" for k, v in settings.items()) + "\n\n" + table
     (out / "results.md").write_text(table + "\n")
     (out / "results.json").write_text(json.dumps(report, indent=2))
     if any(r["check"] == "kick" for r in report["results"]):

@@ -124,7 +124,11 @@ def run_command(args) -> int:
             print("legato run --viewer: no display (DISPLAY and WAYLAND_DISPLAY are unset); "
                   "run headless without --viewer", file=sys.stderr)
             return 2
-    controller = make_locomotion(args.robot, stack=args.stack, backend=args.backend, friction=getattr(args, "mu", None))
+    from legato.cli import overrides
+
+    settings = overrides(args.robot, getattr(args, "settings", None))
+    controller = make_locomotion(args.robot, stack=args.stack, backend=args.backend, friction=getattr(args, "mu", None),
+                                 **settings)
     from legato.sim.plant import PlantOptions
 
     plant = PlantOptions(friction=getattr(args, "friction", None), actuation_delay=getattr(args, "delay", 0.0),
@@ -147,7 +151,8 @@ def run_command(args) -> int:
         conditions = "".join([f", friction {plant.friction:g}" if plant.friction else "",
                               f", controller friction {args.mu:g}" if getattr(args, "mu", None) else "",
                               f", actuation delay {1000 * plant.actuation_delay:g} ms" if plant.actuation_delay else "",
-                              f", payload {plant.payload_kg:g} kg" if plant.payload_kg else ""])
+                              f", payload {plant.payload_kg:g} kg" if plant.payload_kg else "",
+                              "".join(f", {k} = {v}" for k, v in settings.items())])
         print(f"legato run: {sim.robot}, stack {sim.stack}, {args.duration:.1f} s walking after a "
               f"{args.walk_start:.1f} s stand-up, seed {args.seed}{conditions}", flush=True)
         print_model_repairs(sim.plant.sim)

@@ -10,6 +10,7 @@ delay) is found by bisection within one trial.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import json
 import multiprocessing as mp
 import time
@@ -36,6 +37,7 @@ class Trial:
     stack: str
     seed: int
     params: tuple = ()  # (key, value) pairs, hashable and JSON-friendly
+    overrides: tuple = ()  # LocomotionParameters (key, value) pairs every controller of the trial is built with
 
     def get(self, key, default=None):
         return dict(self.params).get(key, default)
@@ -116,11 +118,11 @@ def trials(robot: str, stack: str, quick: bool = False, checks=None, seed0: int 
 
 
 def _walk(robot, stack, seed, duration, points, *, controller=None, noise=None, terrain=None, plant=None,
-          disturbances=None, parameters=None):
+          disturbances=None, parameters=None, overrides=None):
     from legato.locomotion import make_locomotion
     from legato.sim.runner import CommandSchedule, Simulation
 
-    ctrl = controller or make_locomotion(robot, stack=stack)
+    ctrl = controller or make_locomotion(robot, stack=stack, **(overrides or {}))
     if parameters:
         ctrl.set_parameters(**parameters)
     sim = Simulation(robot, ctrl, seed=seed, noise=noise, terrain=terrain, plant=plant)
@@ -162,24 +164,28 @@ def run_trial(trial: Trial) -> dict:
     from legato.sim.terrain import Terrain
 
     r, st, seed, c = trial.robot, trial.stack, trial.seed, trial.check
+    ov = dict(trial.overrides)
     trot = [CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)]
     rec = {"check": c, "robot": r, "stack": st, "seed": seed, "params": dict(trial.params)}
+    if ov:
+        rec["overrides"] = ov
+    walk = functools.partial(_walk, overrides=ov)  # every controller of the trial with the overrides
     t0 = time.perf_counter()
     if c == "twists":
         cmd = {k: trial.get(k) for k in ("vx", "vy", "yaw_rate")}
-        rec["ok"] = not _fell(_walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, **cmd)]))
+        rec["ok"] = not _fell(walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, **cmd)]))
     elif c == "posture":
-        h = make_locomotion(r, stack=st).parameters.nominal_height - 0.05
+        h = make_locomotion(r, stack=st, **ov).parameters.nominal_height - 0.05
         cmd = {k: trial.get(k) for k in ("roll", "pitch", "vx", "vy", "yaw_rate")}
-        rec["ok"] = not _fell(_walk(r, st, seed, 12.0, [CommandPoint(t=0.0, gait="trot", walk=True, height=h, **cmd)]))
+        rec["ok"] = not _fell(walk(r, st, seed, 12.0, [CommandPoint(t=0.0, gait="trot", walk=True, height=h, **cmd)]))
     elif c == "switches":
-        rec["ok"] = not _fell(_walk(r, st, seed, trial.get("duration"), switch_commands(seed, trial.get("duration"))))
+        rec["ok"] = not _fell(walk(r, st, seed, trial.get("duration"), switch_commands(seed, trial.get("duration"))))
     elif c == "kick":
-        ctrl_T = make_locomotion(r, stack=st).gait.cycle_time
+        ctrl_T = make_locomotion(r, stack=st, **ov).gait.cycle_time
 
         def survives(dv):
             kick = Disturbance(t=4.0 + trial.get("phase") * ctrl_T, velocity=(0.0, dv, 0.0))
-            return not _fell(_walk(r, st, seed, 8.0 + ctrl_T, [CommandPoint(t=0.0, gait="trot", walk=True, vx=0.5)],
+            return not _fell(walk(r, st, seed, 8.0 + ctrl_T, [CommandPoint(t=0.0, gait="trot", walk=True, vx=0.5)],
                                    disturbances=[kick]))
         if trial.get("bisect"):
             lo, hi = 0.0, 2.0
@@ -196,14 +202,14 @@ def run_trial(trial: Trial) -> dict:
             rec["ok"] = survives(0.5)
     elif c == "friction":
         mu = trial.get("mu")
-        log = _walk(r, st, seed, 12.0, trot, controller=make_locomotion(r, stack=st, friction=mu), plant=PlantOptions(friction=mu))
+        log = walk(r, st, seed, 12.0, trot, controller=make_locomotion(r, stack=st, friction=mu, **ov), plant=PlantOptions(friction=mu))
         rec["ok"] = not _fell(log)
         rec["mean_vx"] = round(log.summary["mean_velocity"]["vx"], 3)
     elif c == "delay":
         survived = 0
         for ms in range(1, trial.get("max_ms") + 1):
             fast = [CommandPoint(t=0.0, gait="trot", walk=True, vx=0.5)]
-            if _fell(_walk(r, st, seed, 10.0, fast, plant=PlantOptions(actuation_delay=ms / 1000.0))):
+            if _fell(walk(r, st, seed, 10.0, fast, plant=PlantOptions(actuation_delay=ms / 1000.0))):
                 break
             survived = ms
         rec["margin"] = survived
@@ -213,22 +219,22 @@ def run_trial(trial: Trial) -> dict:
 
         mass = load_robot(r)[0].total_mass
         rec["payload_kg"] = round(trial.get("fraction") * mass, 2)
-        rec["ok"] = not _fell(_walk(r, st, seed, 20.0, trot, plant=PlantOptions(payload_kg=rec["payload_kg"])))
+        rec["ok"] = not _fell(walk(r, st, seed, 20.0, trot, plant=PlantOptions(payload_kg=rec["payload_kg"])))
     elif c == "noise":
         from legato.robots import load_robot
 
         base = SensorNoise.realistic(load_robot(r)[0])
         noise = SensorNoise(**{f.name: getattr(base, f.name) * trial.get("scale") for f in dataclasses.fields(base)})
-        rec["ok"] = not _fell(_walk(r, st, seed, 15.0, trot, noise=noise))
+        rec["ok"] = not _fell(walk(r, st, seed, 15.0, trot, noise=noise))
     elif c in ("blocks", "rough"):
         params = {"height": 0.10} if c == "blocks" else {"amplitude": 0.08}
-        rec["ok"] = not _fell(_walk(r, st, seed, 15.0, trot, terrain=Terrain(c, params, seed=seed),
+        rec["ok"] = not _fell(walk(r, st, seed, 15.0, trot, terrain=Terrain(c, params, seed=seed),
                                     parameters=_terrain_params(r)))
     elif c == "steps":
-        rec["ok"] = not _fell(_walk(r, st, seed, 20.0, trot, terrain=Terrain("steps", {"height": trial.get("height")}),
+        rec["ok"] = not _fell(walk(r, st, seed, 20.0, trot, terrain=Terrain("steps", {"height": trial.get("height")}),
                                     parameters={**_terrain_params(r), "terrain_estimation": True}))
     elif c in ("slope", "downhill"):
-        rec["ok"] = not _fell(_walk(r, st, seed, 20.0, trot, terrain=Terrain("slope", {"angle": trial.get("angle")}),
+        rec["ok"] = not _fell(walk(r, st, seed, 20.0, trot, terrain=Terrain("slope", {"angle": trial.get("angle")}),
                                     parameters={"terrain_estimation": True}))
     rec["wall_s"] = round(time.perf_counter() - t0, 2)
     return rec
@@ -252,13 +258,20 @@ def _error_record(trial, error: str) -> dict:
 
 
 def run_battery(robots, stacks, quick: bool = False, workers: int | None = None, checks=None, progress=None,
-                ray: str | None = None) -> dict:
+                ray: str | None = None, overrides: dict | None = None) -> dict:
     """Every trial for every robot and stack, in `workers` processes or as Ray tasks (`ray`:
-    "local", "auto" or an address, see legato.parallel). Returns {"results": [...], "wall_s",
-    "workers", "quick"}; `progress(done, total, record)` after each trial."""
+    "local", "auto" or an address, see legato.parallel). `overrides`: LocomotionParameters
+    fields every controller is built with (e.g. {"torque_limits": True}), checked here first.
+    Returns {"results": [...], "wall_s", "workers", "quick", "overrides"}; `progress(done,
+    total, record)` after each trial."""
+    from legato.locomotion import make_locomotion
     from legato.parallel import run_unordered
 
-    jobs = [t for r in robots for s in stacks for t in trials(r, s, quick, checks)]
+    overrides = dict(overrides or {})
+    for r in robots:  # an unknown key or a wrong type fails before any trial runs
+        make_locomotion(r, **overrides)
+    jobs = [dataclasses.replace(t, overrides=tuple(sorted(overrides.items())))
+            for r in robots for s in stacks for t in trials(r, s, quick, checks)]
     workers = workers or mp.cpu_count()
     t0 = time.perf_counter()
     results = []
@@ -267,7 +280,8 @@ def run_battery(robots, stacks, quick: bool = False, workers: int | None = None,
         if progress:
             progress(len(results), len(jobs), rec)
     results.sort(key=lambda x: (x["robot"], x["stack"], list(CHECKS).index(x["check"]), json.dumps(x["params"], sort_keys=True), x["seed"]))
-    return {"results": results, "wall_s": round(time.perf_counter() - t0, 1), "workers": workers, "quick": quick}
+    return {"results": results, "wall_s": round(time.perf_counter() - t0, 1), "workers": workers, "quick": quick,
+            "overrides": overrides}
 
 
 def _describe(recs) -> str:
