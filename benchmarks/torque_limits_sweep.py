@@ -1,0 +1,90 @@
+"""Clipped torques against the torque limits in the QP, on many samples: lateral kicks at 16 gait
+phases, 3 ms of actuation delay under 6 noise seeds, the 8 posture commands of the envelope.
+
+    python benchmarks/torque_limits_sweep.py [--scales 0 1.0 1.3] [--workers 2]
+
+A scale of 0 is the default (the QP unbounded, its torques clipped to the URDF's efforts); a scale
+s > 0 puts the limits in every QP at s times the efforts (`torque_limits = true`; s > 1 leaves
+the simulated actuators, which saturate at the efforts, to clip the rest). Prints, per check,
+robot, stack and scale, how many runs fell.
+"""
+from __future__ import annotations
+
+import argparse
+import collections
+from concurrent.futures import ProcessPoolExecutor
+
+
+def controller(robot: str, stack: str, scale: float):
+    import numpy as np
+
+    import legato.locomotion as loco
+
+    if scale <= 0:
+        return loco.make_locomotion(robot, stack=stack)
+    real = loco.load_robot
+
+    def scaled(r):
+        model, profile = real(r)
+        model.set_joint_torque_limit(np.asarray(model.joint_torque_limit) * scale)
+        return model, profile
+
+    loco.load_robot = scaled  # the controller's model only; the plant keeps the URDF's efforts
+    try:
+        return loco.make_locomotion(robot, stack=stack, torque_limits=True)
+    finally:
+        loco.load_robot = real
+
+
+def run(job) -> tuple:
+    kind, robot, stack, scale, x = job
+    from legato.sim.plant import PlantOptions
+    from legato.sim.runner import CommandPoint, CommandSchedule, Disturbance, SensorNoise, Simulation
+
+    ctrl = controller(robot, stack, scale)
+    cycle = ctrl.gait.cycle_time
+    if kind == "kick":
+        dv, phase = x
+        log = Simulation(robot, ctrl).run(8.0 + cycle, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.5)]),
+                                          disturbances=[Disturbance(t=4.0 + phase * cycle, velocity=(0.0, dv, 0.0))])
+    elif kind == "delay":
+        ms, seed = x
+        sim = Simulation(robot, ctrl, seed=seed, noise=SensorNoise.realistic(ctrl.model),
+                         plant=PlantOptions(actuation_delay=ms / 1000.0))
+        log = sim.run(10.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.5)]))
+    else:
+        roll, pitch, (vx, vy, wz) = x
+        h = ctrl.parameters.nominal_height - 0.05
+        log = Simulation(robot, ctrl, seed=7001).run(12.0, CommandSchedule([CommandPoint(
+            t=0.0, gait="trot", walk=True, height=h, roll=roll, pitch=pitch, vx=vx, vy=vy, yaw_rate=wz)]))
+    s = log.summary
+    return kind, robot, stack, scale, x, bool(s["fell"] or s.get("failed"))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scales", type=float, nargs="+", default=[0.0, 1.0, 1.3])
+    ap.add_argument("--workers", type=int, default=2)
+    args = ap.parse_args()
+    jobs = []
+    for scale in args.scales:
+        for robot, kicks in (("hyq", (0.8, 1.0)), ("anymal_c", (0.6, 0.8))):
+            for stack in ("S1", "S3"):
+                jobs += [("kick", robot, stack, scale, (dv, k / 16)) for dv in kicks for k in range(16)]
+                jobs += [("delay", robot, stack, scale, (3, seed)) for seed in range(6)]
+                jobs += [("posture", robot, stack, scale, (r, p, tw)) for r in (-0.1, 0.1) for p in (-0.1, 0.1)
+                         for tw in ((0.3, 0.0, 0.2), (0.0, 0.2, -0.3))]
+    falls, total = collections.Counter(), collections.Counter()
+    with ProcessPoolExecutor(args.workers) as ex:
+        for kind, robot, stack, scale, x, fell in ex.map(run, jobs, chunksize=4):
+            key = (f"kick {x[0]} m/s" if kind == "kick" else "delay 3 ms" if kind == "delay" else kind, robot, stack)
+            total[key, scale] += 1
+            falls[key, scale] += fell
+    print("| check | robot | stack | " + " | ".join("clipped" if s <= 0 else f"limits x{s:g}" for s in args.scales) + " |")
+    print("|---|---|---|" + "---|" * len(args.scales))
+    for key in sorted({k for k, _ in total}):
+        print(f"| {' | '.join(key)} | " + " | ".join(f"{falls[key, s]} of {total[key, s]}" for s in args.scales) + " |")
+
+
+if __name__ == "__main__":
+    main()
