@@ -1,12 +1,13 @@
 """Clipped torques against the torque limits in the QP, on many samples: lateral kicks at 16 gait
 phases, 3 ms of actuation delay under 6 noise seeds, the 8 posture commands of the envelope.
 
-    python benchmarks/torque_limits_sweep.py [--scales 0 1.0 1.3] [--workers 2]
+    python benchmarks/torque_limits_sweep.py [--variants clip limits limits:1.3 release:0.3] [--workers 2]
 
-A scale of 0 is the default (the QP unbounded, its torques clipped to the URDF's efforts); a scale
-s > 0 puts the limits in every QP at s times the efforts (`torque_limits = true`; s > 1 leaves
-the simulated actuators, which saturate at the efforts, to clip the rest). Prints, per check,
-robot, stack and scale, how many runs fell.
+Variants: `clip`, the default (the QP unbounded, its torques clipped to the URDF's efforts);
+`limits[:s]`, the limits in every QP at s times the efforts (`torque_limits = true`; s > 1
+leaves the simulated actuators, which saturate at the efforts, to clip the rest); `release:e`,
+the limits in the QP, released after a push (`torque_limits_release_error = e` m/s). Prints, per
+check, robot, stack and variant, how many runs fell.
 """
 from __future__ import annotations
 
@@ -15,13 +16,19 @@ import collections
 from concurrent.futures import ProcessPoolExecutor
 
 
-def controller(robot: str, stack: str, scale: float):
+def controller(robot: str, stack: str, variant: str):
     import numpy as np
 
     import legato.locomotion as loco
 
-    if scale <= 0:
+    kind, _, value = variant.partition(":")
+    if kind == "clip":
         return loco.make_locomotion(robot, stack=stack)
+    if kind == "release":
+        return loco.make_locomotion(robot, stack=stack, torque_limits=True, torque_limits_release_error=float(value))
+    if kind != "limits":
+        raise SystemExit(f"unknown variant {variant!r}: clip, limits[:scale] or release:error")
+    scale = float(value or 1.0)
     real = loco.load_robot
 
     def scaled(r):
@@ -37,11 +44,11 @@ def controller(robot: str, stack: str, scale: float):
 
 
 def run(job) -> tuple:
-    kind, robot, stack, scale, x = job
+    kind, robot, stack, variant, x = job
     from legato.sim.plant import PlantOptions
     from legato.sim.runner import CommandPoint, CommandSchedule, Disturbance, SensorNoise, Simulation
 
-    ctrl = controller(robot, stack, scale)
+    ctrl = controller(robot, stack, variant)
     cycle = ctrl.gait.cycle_time
     if kind == "kick":
         dv, phase = x
@@ -58,32 +65,32 @@ def run(job) -> tuple:
         log = Simulation(robot, ctrl, seed=7001).run(12.0, CommandSchedule([CommandPoint(
             t=0.0, gait="trot", walk=True, height=h, roll=roll, pitch=pitch, vx=vx, vy=vy, yaw_rate=wz)]))
     s = log.summary
-    return kind, robot, stack, scale, x, bool(s["fell"] or s.get("failed"))
+    return kind, robot, stack, variant, x, bool(s["fell"] or s.get("failed"))
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--scales", type=float, nargs="+", default=[0.0, 1.0, 1.3])
+    ap.add_argument("--variants", nargs="+", default=["clip", "limits", "limits:1.3"])
     ap.add_argument("--workers", type=int, default=2)
     args = ap.parse_args()
     jobs = []
-    for scale in args.scales:
+    for variant in args.variants:
         for robot, kicks in (("hyq", (0.8, 1.0)), ("anymal_c", (0.6, 0.8))):
             for stack in ("S1", "S3"):
-                jobs += [("kick", robot, stack, scale, (dv, k / 16)) for dv in kicks for k in range(16)]
-                jobs += [("delay", robot, stack, scale, (3, seed)) for seed in range(6)]
-                jobs += [("posture", robot, stack, scale, (r, p, tw)) for r in (-0.1, 0.1) for p in (-0.1, 0.1)
+                jobs += [("kick", robot, stack, variant, (dv, k / 16)) for dv in kicks for k in range(16)]
+                jobs += [("delay", robot, stack, variant, (3, seed)) for seed in range(6)]
+                jobs += [("posture", robot, stack, variant, (r, p, tw)) for r in (-0.1, 0.1) for p in (-0.1, 0.1)
                          for tw in ((0.3, 0.0, 0.2), (0.0, 0.2, -0.3))]
     falls, total = collections.Counter(), collections.Counter()
     with ProcessPoolExecutor(args.workers) as ex:
-        for kind, robot, stack, scale, x, fell in ex.map(run, jobs, chunksize=4):
+        for kind, robot, stack, variant, x, fell in ex.map(run, jobs, chunksize=4):
             key = (f"kick {x[0]} m/s" if kind == "kick" else "delay 3 ms" if kind == "delay" else kind, robot, stack)
-            total[key, scale] += 1
-            falls[key, scale] += fell
-    print("| check | robot | stack | " + " | ".join("clipped" if s <= 0 else f"limits x{s:g}" for s in args.scales) + " |")
-    print("|---|---|---|" + "---|" * len(args.scales))
+            total[key, variant] += 1
+            falls[key, variant] += fell
+    print("| check | robot | stack | " + " | ".join(args.variants) + " |")
+    print("|---|---|---|" + "---|" * len(args.variants))
     for key in sorted({k for k, _ in total}):
-        print(f"| {' | '.join(key)} | " + " | ".join(f"{falls[key, s]} of {total[key, s]}" for s in args.scales) + " |")
+        print(f"| {' | '.join(key)} | " + " | ".join(f"{falls[key, v]} of {total[key, v]}" for v in args.variants) + " |")
 
 
 if __name__ == "__main__":

@@ -225,3 +225,51 @@ def test_commands_outside_the_envelope_are_clamped_and_flagged():
     assert inside.summary["command_clamped_ticks"] == {"twist": 0, "height": 0, "tilt": 0}
     with pytest.raises(errors.InvalidParameterError, match="min_height_fraction must be in \\(0, 1\\]"):
         legato.make_locomotion("go1", min_height_fraction=1.2)
+
+
+def test_torque_limits_scale_moves_the_bounds_by_the_limits():
+    """TorqueLimitsConstraint.scale: the bounds of Eq. 3's actuated rows are +-scale x limits minus h."""
+    ctrl = legato.make_controller("hyq")
+    model = ctrl.model
+    p = ctrl.profile.nominal_posture
+    model.update(np.array([0.0, 0.0, 0.0, 1.0]), np.zeros(3), p, np.zeros(p.size))
+    c = legato._core.TorqueLimitsConstraint(model)
+    c.update(model, ctrl.wbc.contacts)
+    lo1, up1 = c.lower, c.upper
+    c.scale = 2.5
+    c.update(model, ctrl.wbc.contacts)
+    np.testing.assert_allclose(c.upper - up1, 1.5 * c.limits, atol=1e-9)
+    np.testing.assert_allclose(lo1 - c.lower, 1.5 * c.limits, atol=1e-9)
+    for bad in (0.0, -1.0, float("nan")):
+        with pytest.raises(errors.InvalidParameterError, match="scale"):
+            c.scale = bad
+
+
+def test_torque_limits_are_released_after_a_push_and_only_then():
+    """torque_limits_release_error: a steady trot keeps the limits in the QP; a lateral kick
+    releases them for torque_limits_release_time after the last large velocity error."""
+    from legato.locomotion import make_locomotion
+    from legato.sim.plant import Disturbance
+
+    trot = CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)])
+    counts, before_end = {}, {}
+    for kick in (False, True):
+        ctrl = make_locomotion("hyq", torque_limits=True, torque_limits_release_error=0.5,
+                               torque_limits_release_time=0.5)
+        pushes = [Disturbance(t=2.0, velocity=(0.0, 0.6, 0.0))] if kick else []
+
+        def hook(s, k, kick=kick):
+            if k == 9000:  # 2 s before the end
+                before_end[kick] = s.ctrl.released_ticks
+
+        log = Simulation("hyq", ctrl).run(8.0, trot, disturbances=pushes, viewer=hook)
+        assert not log.summary["fell"]
+        counts[kick] = ctrl.released_ticks
+    assert counts[False] == 0
+    assert 500 <= counts[True] <= 4000, counts  # released after the push, for at least release_time
+    assert before_end[True] == counts[True]  # and the limits are back once the push is caught
+    off = make_locomotion("hyq", torque_limits=True)  # release_error 0: never
+    Simulation("hyq", off).run(5.0, trot, disturbances=[Disturbance(t=2.0, velocity=(0.0, 0.9, 0.0))])
+    assert off.released_ticks == 0
+    with pytest.raises(errors.InvalidParameterError, match="torque_limits_release_error"):
+        make_locomotion("hyq", torque_limits_release_error=-0.1)

@@ -182,11 +182,18 @@ int run(const char* urdf, bool use_s3) {
 /// measured state follows the references with noise, the measured torques are the last output,
 /// so swings end by the touch-down timeout as well as by contact (and a leg may stay at its
 /// torque limit, which the saturation check would trip on: it is off here).
-int run_locomotion(const char* urdf, const char* stack) {
+/// With `release`: the torque limits in the QPs, released after a large velocity error (the
+/// synthetic plant's odometry errs often, so the limits toggle on many ticks).
+int run_locomotion(const char* urdf, const char* stack, bool release = false) {
   using namespace legato;
   auto model = examples::load_hyq(urdf);
   LocomotionParameters p;
   p.nominal_posture = examples::hyq_nominal_posture(*model);
+  if (release) {
+    p.torque_limits = true;
+    p.torque_limits_release_error = 0.1;
+    p.torque_limits_release_time = 0.05;
+  }
   p.stand_up_time = 0.3;
   p.stand_down_time = 0.3;
   p.safety_saturation_time = 1e9;
@@ -237,14 +244,15 @@ int run_locomotion(const char* urdf, const char* stack) {
     if (i == 5999) at_5999 = loco.mode();
   }
   arm(false);
-  const bool ok = g_allocations == 0 && g_solver_allocations == 0 && walking > 3000 && swings > 1000 &&
+  const bool toggled = !release || (loco.released_ticks() > 0 && loco.released_ticks() < walking);
+  const bool ok = toggled && g_allocations == 0 && g_solver_allocations == 0 && walking > 3000 && swings > 1000 &&
                   at_5999 == LocomotionMode::Down && loco.gait().name == "crawl" && replaced >= 100 &&
                   tripped == SafetyReason::SensorFault && loco.mode() == LocomotionMode::Passive &&
                   loco.torques().allFinite();
-  std::printf("locomotion %s: %d walking ticks, %d leg-swing ticks, %d touch-downs (%d by timeout), "
-              "mode before the faults %s, %d readings replaced, trip %s, final mode %s, gait %s; heap "
-              "allocations: %ld\n",
-              stack, walking, swings, loco.touchdowns(), loco.late_touchdowns(), to_string(at_5999), replaced,
+  std::printf("locomotion %s%s: %d walking ticks (%d with the torque limits released), %d leg-swing ticks, "
+              "%d touch-downs (%d by timeout), mode before the faults %s, %d readings replaced, trip %s, final "
+              "mode %s, gait %s; heap allocations: %ld\n",
+              stack, release ? " (torque limits, released after pushes)" : "", walking, loco.released_ticks(), swings, loco.touchdowns(), loco.late_touchdowns(), to_string(at_5999), replaced,
               to_string(tripped), to_string(loco.mode()), loco.gait().name.c_str(),
               static_cast<long>(g_allocations + g_solver_allocations));
   return ok ? 0 : 1;
@@ -267,6 +275,9 @@ int main(int argc, char** argv) {
     g_solver_allocations = 0;
     if (!std::getenv("LEGATO_BACKEND") || std::string(std::getenv("LEGATO_BACKEND")) == "activeset") {
       rc |= run_locomotion(argv[1], stack);
+      g_allocations = 0;
+      g_solver_allocations = 0;
+      rc |= run_locomotion(argv[1], stack, true);
     }
   }
   std::printf(rc == 0 ? "no_alloc: PASS\n" : "no_alloc: FAIL\n");

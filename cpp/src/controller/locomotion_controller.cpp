@@ -352,6 +352,7 @@ void LocomotionController::plan_swings() {
   // would otherwise pull every foothold back, and the trot fell on 15-degree slopes.
   const Eigen::Vector3d v_h = model_->rotation_horizontal_to_world().transpose() * velocity_estimator_.velocity_world();
   const Eigen::Vector2d error = v_h.head<2>() - shaper_.twist().head<2>();
+  velocity_error_ = error.norm();
   low_pass(velocity_error_mean_, error, params_.dt, params_.foothold_feedback_time);
   if (params_.foothold_feedback_gain > 0.0) {
     Eigen::Vector2d fb = params_.foothold_feedback_gain * (error - velocity_error_mean_);
@@ -416,6 +417,20 @@ void LocomotionController::set_task_references() {
 }
 
 void LocomotionController::apply_torques() {
+  if (torque_limits_ && params_.torque_limits_release_error > 0.0) {
+    const bool walking = mode_ == LocomotionMode::Walking;
+    if (walking && velocity_error_ > params_.torque_limits_release_error) {
+      release_left_ = params_.torque_limits_release_time;
+    } else {
+      release_left_ = std::max(0.0, release_left_ - params_.dt);
+    }
+    const bool release = walking && release_left_ > 0.0;
+    if (release != released_) {
+      torque_limits_->set_scale(release ? 10.0 : 1.0);
+      released_ = release;
+    }
+    if (released_) ++released_ticks_;
+  }
   wbc_->compute();  // its torques are within the effort limits; a failed tick repeats the last good
   const Vector& tau = wbc_->torques();
   if (tau.allFinite()) tau_ = tau;  // (always, by construction; the guard costs nothing)

@@ -78,6 +78,8 @@ void LocomotionParameters::validate(int n, int n_feet) const {
                                 std::to_string(max_normal_force) + " N), got " +
                                 std::to_string(min_normal_force));
   }
+  detail::check_non_negative(torque_limits_release_error, "LocomotionParameters.torque_limits_release_error", "m/s");
+  detail::check_positive(torque_limits_release_time, "LocomotionParameters.torque_limits_release_time");
   detail::check_non_negative(foothold_feedback_gain, "LocomotionParameters.foothold_feedback_gain", "s");
   detail::check_non_negative(foothold_feedback_max, "LocomotionParameters.foothold_feedback_max", "m");
   detail::check_positive(foothold_feedback_time, "LocomotionParameters.foothold_feedback_time");

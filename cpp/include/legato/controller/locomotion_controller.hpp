@@ -141,6 +141,8 @@ class LocomotionController : private LegTransitionHandler {
   int late_touchdowns() const { return legs_.late_touchdowns(); }  ///< swings ended by the timeout
   int touchdowns() const { return legs_.touchdowns(); }
   int saturated_ticks() const { return saturated_; }  ///< ticks with a torque clipped
+  /// Ticks on which the QP's torque limits were released after a push (torque_limits_release_error).
+  int released_ticks() const { return released_ticks_; }
   const LocomotionTimings& timings() const { return timings_; }
   const LocomotionParameters& parameters() const { return params_; }
 
@@ -201,6 +203,9 @@ class LocomotionController : private LegTransitionHandler {
   TerrainEstimator terrain_estimator_;
   BaseVelocityEstimator velocity_estimator_;
   Eigen::Vector2d velocity_error_mean_ = Eigen::Vector2d::Zero();  ///< foothold feedback's, in H
+  double velocity_error_ = 0.0;   ///< |odometry - shaped twist| in H while walking [m/s]
+  double release_left_ = 0.0;     ///< torque limits released for this long still [s]
+  bool released_ = false;
   std::vector<bool> contact_flags_;
   // Walking pattern generator (Sec. 3).
   GaitScheduler scheduler_;
@@ -229,6 +234,7 @@ class LocomotionController : private LegTransitionHandler {
   // Sensors (screened) and output.
   Vector q_, dq_, tau_meas_, tau_, tau_limit_, kp_, kd_;
   int saturated_ = 0;
+  int released_ticks_ = 0;
   int log_size_ = 0;
   LocomotionTimings timings_;
 };

@@ -87,6 +87,13 @@ struct LocomotionParameters {
   /// exchanges (measured: HyQ's trot then falls); the output is clipped to the limits instead,
   /// and `saturated_ticks` counts it.
   bool torque_limits = false;
+  /// [m/s] With torque_limits: while the base's horizontal velocity (leg odometry) differs from
+  /// the shaped command by more than this (a push), the QP's limits are released (raised
+  /// tenfold: the output is clipped, as without torque_limits) for torque_limits_release_time.
+  /// Clipping keeps more of a push's recovery, the limits keep a trot with actuation delay
+  /// (README, Robustness). 0: never released.
+  double torque_limits_release_error = 0.0;
+  double torque_limits_release_time = 1.0;  ///< [s] how long a release lasts after the last large error
   /// At touch-down, the landing leg's reference inherits the stance legs' horizontal tracking
   /// error (the base's lag, a planar rigid motion fitted to the stance feet), so a support
   /// exchange does not reset it.

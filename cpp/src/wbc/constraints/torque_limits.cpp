@@ -1,5 +1,8 @@
 #include "legato/wbc/constraints/torque_limits.hpp"
 
+#include <cmath>
+#include <string>
+
 #include "legato/core/checks.hpp"
 #include "legato/core/errors.hpp"
 
@@ -15,12 +18,19 @@ void TorqueLimitsConstraint::set_limits(const Eigen::Ref<const Vector>& limits) 
   limits_ = limits;
 }
 
+void TorqueLimitsConstraint::set_scale(double scale) {
+  if (!(scale > 0.0) || !std::isfinite(scale)) {
+    throw InvalidParameterError("TorqueLimitsConstraint scale must be finite and > 0, got " + std::to_string(scale));
+  }
+  scale_ = scale;
+}
+
 void TorqueLimitsConstraint::update(const RobotModel& model, const ContactSet&) {
   const int nv = layout().nv, n = nv - 6, nf = layout().n_feet;
   C_.leftCols(nv) = model.mass_matrix().bottomRows(n);
   C_.rightCols(3 * nf) = -model.feet_jacobian().rightCols(n).transpose();
-  lower_ = -limits_ - model.nonlinear_effects().tail(n);
-  upper_ = limits_ - model.nonlinear_effects().tail(n);
+  lower_ = -scale_ * limits_ - model.nonlinear_effects().tail(n);
+  upper_ = scale_ * limits_ - model.nonlinear_effects().tail(n);
 }
 
 }  // namespace legato

@@ -16,9 +16,14 @@ class TorqueLimitsConstraint : public Constraint {
   void update(const RobotModel& model, const ContactSet& contacts) override;
   void set_limits(const Eigen::Ref<const Vector>& limits);
   const Vector& limits() const { return limits_; }
+  /// The bounds used are scale x limits (> 0; 1 by default): a per-tick change that allocates
+  /// nothing and checks nothing beyond its sign.
+  void set_scale(double scale);
+  double scale() const { return scale_; }
 
  private:
   Vector limits_;
+  double scale_ = 1.0;
 };
 
 }  // namespace legato
