@@ -186,12 +186,11 @@ def _run_viewer(sim, schedule, args) -> int:  # pragma: no cover - needs a displ
     gaits = teleop.envelope["gaits"]
 
     def key(keycode):
-        moves = {265: dict(vx=0.05), 264: dict(vx=-0.05), 263: dict(vy=0.05), 262: dict(vy=-0.05),
-                 ord(","): dict(yaw_rate=0.1), ord("."): dict(yaw_rate=-0.1)}
+        moves = {265: "forward", 264: "back", 263: "left", 262: "right", ord(","): "turn left", ord("."): "turn right"}
         actions = {ord("D"): "damp", ord("P"): "passive", ord("U"): "stand_up"}
         c = ord(chr(keycode).upper()) if 0 < keycode < 256 else keycode
         if keycode in moves:
-            teleop.nudge(**moves[keycode])
+            teleop.nudge(**Teleop.STEPS[moves[keycode]])
         elif keycode == ord(" "):
             teleop.stop()
         elif c == ord("T") and "trot" in gaits:
@@ -211,8 +210,8 @@ def _run_viewer(sim, schedule, args) -> int:  # pragma: no cover - needs a displ
 
         def sync(s, k):
             teleop.apply(s.ctrl)
-            if live is not None and k % 10 == 0:
-                live.sample(k)  # the swing trails' points
+            if live is not None:
+                live.track(k, overlays)
             if k % 16 == 0:
                 if live is not None:
                     with v.lock():

@@ -13,7 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["OVERLAYS", "Shape", "overlay_shapes", "LiveOverlays", "draw_mjv", "swing_trails", "parse_overlays"]
+__all__ = ["OVERLAYS", "Shape", "overlay_shapes", "LiveOverlays", "draw_mjv", "swing_trails", "parse_overlays",
+           "check_overlays"]
 
 OVERLAYS = ("forces", "estimates", "support", "footholds", "swing", "command")
 
@@ -28,20 +29,24 @@ STYLE = {
 }
 
 
-def parse_overlays(text: str) -> tuple:
-    """The command line's overlay list: comma-separated names, "all" or "none"."""
+def check_overlays(names) -> tuple:
+    """`names` as a tuple, each one of OVERLAYS (InvalidParameterError naming the others)."""
     from legato.errors import InvalidParameterError
 
+    unknown = sorted(set(names) - set(OVERLAYS))
+    if unknown:
+        raise InvalidParameterError(f"unknown overlays {unknown}; known: {list(OVERLAYS)}, all or none")
+    return tuple(names)
+
+
+def parse_overlays(text: str) -> tuple:
+    """The command line's overlay list: comma-separated names, "all" or "none"."""
     text = (text or "").strip()
     if text in ("", "none"):
         return ()
     if text == "all":
         return OVERLAYS
-    names = tuple(o.strip() for o in text.split(",") if o.strip())
-    unknown = sorted(set(names) - set(OVERLAYS))
-    if unknown:
-        raise InvalidParameterError(f"unknown overlays {unknown}; known: {list(OVERLAYS)}, all or none")
-    return names
+    return check_overlays([o.strip() for o in text.split(",") if o.strip()])
 
 
 @dataclass(frozen=True)
@@ -173,6 +178,11 @@ class LiveOverlays:
                 trail.append(self.qpos[:3] + self.row[[col[f"foot_reference_{i}_{a}"] for a in "xyz"]])
         if k - self._last >= TRAIL_EVERY or k < self._last:
             self._last = k
+
+    def track(self, k: int, which) -> None:
+        """Every tick: samples the swing trails' points when `which` draws them."""
+        if k % TRAIL_EVERY == 0 and "swing" in which:
+            self.sample(k)
 
     def shapes(self, k: int, which=OVERLAYS) -> list[Shape]:
         self.sample(k)

@@ -16,7 +16,7 @@ import mujoco
 import numpy as np
 
 from legato.errors import InvalidParameterError
-from legato.sim.overlays import OVERLAYS, draw_mjv, overlay_shapes, swing_trails
+from legato.sim.overlays import OVERLAYS, check_overlays, draw_mjv, overlay_shapes, swing_trails
 from legato.sim.runlog import RunLog
 
 __all__ = ["load_run", "ReplayScene", "replay_video"]
@@ -95,9 +95,7 @@ def replay_video(paths, out, fps: int = 30, width: int = 640, height: int = 360,
                  end: float | None = None, overlays=ReplayScene.OVERLAYS) -> dict:
     """Renders one run, or several side by side, to an MP4 (the tracking camera of legato.sim.video),
     with `overlays` (ReplayScene.OVERLAYS; () for none). Returns {"path", "frames", "duration"}."""
-    unknown = set(overlays) - set(ReplayScene.OVERLAYS)
-    if unknown:
-        raise InvalidParameterError(f"unknown overlays {sorted(unknown)}; known: {list(ReplayScene.OVERLAYS)}")
+    overlays = check_overlays(overlays)
     import imageio_ffmpeg
 
     scenes = [ReplayScene(load_run(p)) for p in paths]

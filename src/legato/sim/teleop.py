@@ -23,6 +23,10 @@ ACTIONS = ("stand_up", "damp", "passive", "stand_down")
 class Teleop:
     """The command a viewer asks for: twist, body posture, step height, gait, mode changes."""
 
+    #: One press of a teleop button or key (the web viewer's, MuJoCo's viewer's) [m/s, rad/s].
+    STEPS = {"forward": {"vx": 0.05}, "back": {"vx": -0.05}, "left": {"vy": 0.05}, "right": {"vy": -0.05},
+             "turn left": {"yaw_rate": 0.1}, "turn right": {"yaw_rate": -0.1}}
+
     def __init__(self, envelope: dict, vx: float = 0.0, vy: float = 0.0, yaw_rate: float = 0.0, gait: str = "trot"):
         self.envelope = envelope
         self._lock = threading.Lock()

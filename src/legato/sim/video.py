@@ -29,13 +29,9 @@ class VideoRecorder:
     def __init__(self, sim, path, fps: int = 30, width: int = 640, height: int = 360, overlays=()):
         import imageio_ffmpeg
 
-        from legato.errors import InvalidParameterError
-        from legato.sim.overlays import OVERLAYS, LiveOverlays
+        from legato.sim.overlays import LiveOverlays, check_overlays
 
-        unknown = set(overlays) - set(OVERLAYS)
-        if unknown:
-            raise InvalidParameterError(f"unknown overlays {sorted(unknown)}; known: {list(OVERLAYS)}")
-        self.overlays = tuple(overlays)
+        self.overlays = check_overlays(overlays)
         self.live = LiveOverlays(sim) if self.overlays else None
 
         self.path = Path(path)
@@ -59,8 +55,8 @@ class VideoRecorder:
         self.frames = 0
 
     def __call__(self, sim, k: int) -> None:
-        if self.live is not None and k % 10 == 0 and "swing" in self.overlays:
-            self.live.sample(k)  # the swing trails' points
+        if self.live is not None:
+            self.live.track(k, self.overlays)
         if k % self.every:
             return
         self.renderer.update_scene(self._pose(), self.camera)

@@ -21,7 +21,7 @@ import mujoco
 import numpy as np
 
 from legato.errors import InvalidParameterError
-from legato.sim.overlays import OVERLAYS, STYLE, LiveOverlays
+from legato.sim.overlays import OVERLAYS, STYLE, LiveOverlays, check_overlays
 from legato.sim.teleop import Teleop
 
 __all__ = ["WebScene", "WebRun", "WebReplay", "geom_mesh", "available"]
@@ -247,14 +247,12 @@ class WebRun:
 
         if not (isinstance(rate, (int, float)) and 0.05 <= rate <= 10.0):
             raise InvalidParameterError(f"rate must be within 0.05..10 (times real time), got {rate!r}")
-        unknown = set(overlays) - set(OVERLAYS)
-        if unknown:
-            raise InvalidParameterError(f"unknown overlays {sorted(unknown)}; known: {list(OVERLAYS)}")
+        overlays = check_overlays(overlays)
         self.sim = sim
         self.out = out or sys.stdout
         self.server = _server(host, port)
         self.url = f"http://{host}:{self.server.get_port()}"
-        vmodel, self.vdata = sim.plant.visual_model()
+        vmodel, _ = sim.plant.visual_model()
         self.scene = WebScene(self.server, vmodel)
         env = envelope(sim.profile)
         initial = dict(initial or {})
@@ -281,23 +279,21 @@ class WebRun:
         gui, tp = self.server.gui, self.teleop
         self.status = gui.add_markdown("starting")
         with gui.add_folder("Teleop"):
-            pad = gui.add_button_group("twist", ["◀ left", "▲ forward", "▼ back", "right ▶"])
-            turn = gui.add_button_group("turn", ["⟲ left", "■ stop", "⟳ right"])
+            buttons = {"◀ left": "left", "▲ forward": "forward", "▼ back": "back", "right ▶": "right",
+                       "⟲ left": "turn left", "■ stop": None, "⟳ right": "turn right"}
+            pad = gui.add_button_group("twist", list(buttons)[:4])
+            turn = gui.add_button_group("turn", list(buttons)[4:])
 
-            @pad.on_click
-            def _(event):
-                step = {"◀ left": dict(vy=0.05), "▲ forward": dict(vx=0.05), "▼ back": dict(vx=-0.05),
-                        "right ▶": dict(vy=-0.05)}[event.target.value]
-                tp.nudge(**step)
-                self._sync_sliders()
-
-            @turn.on_click
-            def _(event):
-                if event.target.value == "■ stop":
+            def step(event):
+                name = buttons[event.target.value]
+                if name is None:
                     tp.stop()
                 else:
-                    tp.nudge(yaw_rate=0.1 if event.target.value == "⟲ left" else -0.1)
+                    tp.nudge(**Teleop.STEPS[name])
                 self._sync_sliders()
+
+            pad.on_click(step)
+            turn.on_click(step)
 
         self._hotkeys(gui)
         self.sliders = {}
@@ -344,19 +340,17 @@ class WebRun:
             self.show_robot = gui.add_checkbox("robot", initial_value=True)
             self.show_robot.on_update(lambda _: setattr(self.scene.robot, "visible", self.show_robot.value))
             self.follow = gui.add_checkbox("follow the robot", initial_value=True)
-            self.overlay_boxes = {}
             for name in OVERLAYS:
                 box = gui.add_checkbox(name, initial_value=name in self.overlays)
                 box.on_update(self._overlay_toggled(name, box))
-                self.overlay_boxes[name] = box
         with gui.add_folder("Plots"):
             self.plots = self._add_plots(gui)
 
     #: Keyboard teleop (the page's command palette hotkeys; MuJoCo's viewer's keys): arrows step
     #: vx and vy, Q / E the yaw rate, space stops, T / C trot / crawl, U stands up, D damps.
-    HOTKEYS = {"arrowup": ("forward", dict(vx=0.05)), "arrowdown": ("back", dict(vx=-0.05)),
-               "arrowleft": ("left", dict(vy=0.05)), "arrowright": ("right", dict(vy=-0.05)),
-               "Q": ("turn left", dict(yaw_rate=0.1)), "E": ("turn right", dict(yaw_rate=-0.1)),
+    HOTKEYS = {"arrowup": ("forward", Teleop.STEPS["forward"]), "arrowdown": ("back", Teleop.STEPS["back"]),
+               "arrowleft": ("left", Teleop.STEPS["left"]), "arrowright": ("right", Teleop.STEPS["right"]),
+               "Q": ("turn left", Teleop.STEPS["turn left"]), "E": ("turn right", Teleop.STEPS["turn right"]),
                "space": ("stop", None), "T": ("trot", "gait"), "C": ("crawl", "gait"),
                "U": ("stand up", "stand_up"), "D": ("damp", "damp")}
 
@@ -429,8 +423,7 @@ class WebRun:
     # ------------------------------------------------------------------ the loop
     def tick(self, sim, k: int) -> None:
         """Simulation.run's viewer hook, after tick k's step."""
-        if k % 10 == 0 and "swing" in self.overlays:
-            self.live.sample(k)  # the swing trails' points
+        self.live.track(k, self.overlays)
         if k == self._walk_tick:  # the schedule's walk start set its own command: the page's again
             self.teleop.touch()
         self.teleop.apply(sim.ctrl)
@@ -513,9 +506,7 @@ class WebReplay:
                  overlays=OVERLAYS):
         from legato.sim.replay import ReplayScene, load_run
 
-        unknown = set(overlays) - set(OVERLAYS)
-        if unknown:
-            raise InvalidParameterError(f"unknown overlays {sorted(unknown)}; known: {list(OVERLAYS)}")
+        overlays = check_overlays(overlays)
         self.replay = ReplayScene(load_run(path))
         if not 0.0 <= start < self.replay.duration:
             raise InvalidParameterError(f"start must be within the run (0..{self.replay.duration:.2f} s), got {start}")
@@ -532,7 +523,6 @@ class WebReplay:
         self.time = gui.add_slider("time [s]", min=0.0, max=float(np.floor(self.replay.duration * 100) / 100),
                                    step=0.01, initial_value=self.t)
         self.speed = gui.add_slider("speed [x real time]", min=0.1, max=4.0, step=0.1, initial_value=float(speed))
-        self._dragged = False
 
         @self.time.on_update
         def _(event):
