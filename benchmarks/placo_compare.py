@@ -1,7 +1,7 @@
 """Legato's WBC tick against PlaCo's DynamicsSolver on the same HyQ states, in one run
 (the same as `legato bench wbc --compare --placo`; see legato.bench_placo).
 
-    python benchmarks/placo_compare.py [--states 2000]
+    python benchmarks/placo_compare.py [--states 2000] [--chunk 50]
 """
 import argparse
 
@@ -10,4 +10,6 @@ from legato.bench_placo import compare_placo
 if __name__ == "__main__":
     p = argparse.ArgumentParser()
     p.add_argument("--states", type=int, default=2000)
-    compare_placo(p.parse_args().states)
+    p.add_argument("--chunk", type=int, default=50, help="states per alternating chunk of PlaCo and Legato")
+    a = p.parse_args()
+    compare_placo(a.states, chunk=a.chunk)

@@ -19,6 +19,7 @@ void bind_qp(nb::module_& m) {
       .def_rw("max_iter", &QpSettings::max_iter)
       .def_rw("warm_start", &QpSettings::warm_start)
       .def_rw("active_set_hints", &QpSettings::active_set_hints)
+      .def_rw("active_set_warm_start", &QpSettings::active_set_warm_start)
       .def("__repr__", [](const QpSettings& s) {
              return "QpSettings(eps_abs=" + std::to_string(s.eps_abs) + ", max_iter=" +
                     std::to_string(s.max_iter) + ", warm_start=" + (s.warm_start ? "True" : "False") + ")";

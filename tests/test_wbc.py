@@ -393,3 +393,39 @@ def test_incremental_elimination_solves_the_same_cascade():
         checked += 1
     assert checked >= 290
     assert worst < 1e-8
+
+
+def test_warm_start_from_the_last_tick_solves_the_same_qps():
+    """QpSettings.active_set_warm_start (the default with activeset) first tries the constraints
+    active at the back-end's previous solution: on a smooth sequence of states (1 ms apart, a
+    trot's stance pairs) the solutions are those of cold solves and take fewer dual steps; after
+    reset_warm_start a solve is cold again."""
+    a = legato.make_controller("hyq", stack="S1")
+    b = legato.make_controller("hyq", stack="S1", active_set_warm_start=False)
+    q0 = np.array(a.profile.nominal_posture)
+    rng = np.random.default_rng(5)
+    phase = rng.uniform(0, 2 * np.pi, (4, 12))
+    its = {"warm": 0, "cold": 0}
+    worst = 0.0
+    for k in range(600):
+        t = 1e-3 * k
+        stance = (0, 3) if (k // 150) % 2 else (1, 2)
+        quat = np.r_[0.04 * np.sin(3 * t + phase[0, :3]), 1.0]
+        omega = 0.3 * np.cos(3 * t + phase[1, :3])
+        q = q0 + 0.15 * np.sin(4 * t + phase[2])
+        v = 0.6 * np.cos(4 * t + phase[3])
+        for c in (a, b):
+            for f in range(4):
+                c.contacts.set_stance(f, f in stance)
+        assert a.wbc.update(quat, omega, q, v) == b.wbc.update(quat, omega, q, v)
+        xa, xb = np.array(a.wbc.level_solution(0)), np.array(b.wbc.level_solution(0))
+        worst = max(worst, np.abs(xa - xb).max() / (1.0 + np.abs(xb).max()))
+        its["warm"] += a.wbc.level_result(0).iterations
+        its["cold"] += b.wbc.level_result(0).iterations
+    assert worst < 1e-9
+    assert its["warm"] < 0.9 * its["cold"], its
+    # Reset: the next solve is cold, step for step.
+    a.wbc.reset_warm_start()
+    for c in (a, b):
+        c.wbc.update(quat, -omega, q0, -v)
+    assert a.wbc.level_result(0).iterations == b.wbc.level_result(0).iterations

@@ -45,6 +45,7 @@ void run(const char* urdf, int n, bool s3, const char* backend) {
       q[j] = q0[j] + 0.05 * N(rng);
       v[j] = 0.3 * N(rng);
     }
+    wbc.hqp().reset_warm_start();  // cold: the previous (unrelated) state's active set is no hint
     const auto t0 = Clock::now();
     const TickStatus status = wbc.update(quat, omega, q, v);
     ok += status == TickStatus::Ok || status == TickStatus::Clipped;  // solved (Clipped: at the limits)

@@ -36,6 +36,7 @@ def bench_wbc(n_states: int = 3000, robot: str = "hyq", seed: int = 0, backend: 
         for quat, omega, q, v, stance in random_states(ctrl, n_states, seed):
             for f in range(ctrl.model.n_feet):
                 ctrl.contacts.set_stance(f, f in stance)
+            wbc.reset_warm_start()  # cold: the previous (unrelated) state's active set is no hint
             t0 = time.perf_counter()
             status = wbc.update(quat, omega, q, v)
             t1 = time.perf_counter()

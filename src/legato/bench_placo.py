@@ -36,8 +36,12 @@ def placo_python() -> str:
     return str(py)
 
 
-def compare_placo(n_states: int = 2000, out=None) -> dict:
-    """Prints and returns PlaCo's and Legato's median tick [us] on the same random HyQ states."""
+def compare_placo(n_states: int = 2000, chunk: int = 50, out=None) -> dict:
+    """Prints and returns PlaCo's and Legato's median tick [us] on the same random HyQ states.
+    PlaCo (in its worker process, kept alive) and Legato's two stacks take the states in
+    alternating chunks of `chunk`: this machine's speed drifts by up to 40 % over seconds, and
+    so both see the same moments. Legato's ticks are cold: each state is solved without the
+    previous one's active set (the states are unrelated)."""
     out = out or sys.stdout
     ctrl = legato.make_controller("hyq", stack="S1")
     states = list(random_states(ctrl, n_states, seed=0))
@@ -45,17 +49,11 @@ def compare_placo(n_states: int = 2000, out=None) -> dict:
     arrays = {"quat": np.array([s[0] / np.linalg.norm(s[0]) for s in states]), "omega": np.array([s[1] for s in states]),
               "q": np.array([s[2] for s in states]), "v": np.array([s[3] for s in states]),
               "stance": np.array([[f in s[4] for f in range(nf)] for s in states])}
-    legato_us = {}
-    for stack in ("S1", "S3"):
-        c = legato.make_controller("hyq", stack=stack)
-        t = []
-        for quat, omega, q, v, stance in states:
-            for f in range(nf):
-                c.contacts.set_stance(f, f in stance)
-            c.wbc.update(quat, omega, q, v)
-            t.append(c.wbc.timings.total_us)
-        legato_us[stack] = float(np.median(t[50:]))
     prof = ctrl.profile
+    ctrls = {stack: legato.make_controller("hyq", stack=stack) for stack in ("S1", "S3")}
+    times = {"placo": [], "S1": [], "S3": []}
+    solved = 0
+    version = ""
     with tempfile.TemporaryDirectory() as tmp:
         np.savez(pathlib.Path(tmp) / "states.npz", **arrays)
         spec = {"states": str(pathlib.Path(tmp) / "states.npz"), "urdf": str(prof.urdf), "feet": list(prof.feet),
@@ -65,14 +63,38 @@ def compare_placo(n_states: int = 2000, out=None) -> dict:
                 "height": float(prof.locomotion.get("nominal_height", 0.55))}
         (pathlib.Path(tmp) / "spec.json").write_text(json.dumps(spec))
         worker = pathlib.Path(__file__).with_name("_placo_worker.py")
-        res = subprocess.run([placo_python(), str(worker), str(pathlib.Path(tmp) / "spec.json")],
-                             capture_output=True, text=True)
-        if res.returncode != 0:
-            raise RuntimeError(f"PlaCo's worker failed:\n{res.stderr}")
-        pl = json.loads(res.stdout.strip().splitlines()[-1])
-    print(f"PlaCo against Legato: HyQ, {n_states} random states (2-4 feet in stance), one run", file=out)
-    print(f"PlaCo {pl['placo']} DynamicsSolver: median {pl['median_us']:.1f} us (p99 {pl['p99_us']:.1f}), "
-          f"{pl['solved']}/{pl['n']} solved", file=out)
-    for stack, t in legato_us.items():
-        print(f"Legato {stack} tick (C++ timer): median {t:.1f} us, x{pl['median_us'] / t:.2f} faster than PlaCo", file=out)
-    return {"placo": pl, "legato_us": legato_us}
+        proc = subprocess.Popen([placo_python(), str(worker), str(pathlib.Path(tmp) / "spec.json")],
+                                stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            for first in range(0, n_states, chunk):
+                end = min(first + chunk, n_states)
+                proc.stdin.write(f"{first} {end}\n")
+                proc.stdin.flush()
+                line = proc.stdout.readline()
+                if not line:
+                    raise RuntimeError(f"PlaCo's worker failed:\n{proc.stderr.read()}")
+                res = json.loads(line)
+                times["placo"] += res["times_us"]
+                solved += res["solved"]
+                version = res["placo"]
+                for stack, c in ctrls.items():
+                    for quat, omega, q, v, stance in states[first:end]:
+                        for f in range(nf):
+                            c.contacts.set_stance(f, f in stance)
+                        c.wbc.reset_warm_start()
+                        c.wbc.update(quat, omega, q, v)
+                        times[stack].append(c.wbc.timings.total_us)
+        finally:
+            proc.stdin.close()
+            proc.wait(timeout=60)
+    med = {k: float(np.median(v[50:])) for k, v in times.items()}  # the first 50: warm-up
+    p99 = {k: float(np.percentile(v[50:], 99)) for k, v in times.items()}
+    print(f"PlaCo against Legato: HyQ, {n_states} random states (2-4 feet in stance), in alternating chunks of "
+          f"{chunk}", file=out)
+    print(f"PlaCo {version} DynamicsSolver: median {med['placo']:.1f} us (p99 {p99['placo']:.1f}), "
+          f"{solved}/{n_states} solved", file=out)
+    for stack in ("S1", "S3"):
+        print(f"Legato {stack} tick (C++ timer): median {med[stack]:.1f} us (p99 {p99[stack]:.1f}), "
+              f"x{med['placo'] / med[stack]:.2f} faster than PlaCo", file=out)
+    return {"placo_us": med["placo"], "legato_us": {s: med[s] for s in ("S1", "S3")},
+            "ratio": {s: med["placo"] / med[s] for s in ("S1", "S3")}}

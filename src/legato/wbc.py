@@ -70,6 +70,7 @@ def make_controller(
     force_regularization: float = 1e-6,
     s1_weights: S1Weights | tuple | None = None,
     incremental_elimination: bool = True,
+    active_set_warm_start: bool = True,
 ) -> Controller:
     """A ready whole-body controller for a robot profile with stack "S1" or "S3": the profile's
     friction, stance gains, nominal posture, orientation gains and joint acceleration bound."""
@@ -87,5 +88,6 @@ def make_controller(
     settings.regularization = regularization
     settings.force_regularization = force_regularization
     settings.incremental_elimination = bool(incremental_elimination)
+    settings.qp.active_set_warm_start = bool(active_set_warm_start)
     wbc = WholeBodyController(model, contacts, tasks.stack(kind.name, _weights(s1_weights)), settings)
     return Controller(model, profile, contacts, tasks, wbc)

@@ -244,9 +244,19 @@ void RobotModel::update_unchecked(const Eigen::Ref<const Eigen::Vector4d>& quat,
   v_.tail(n) = v_joints;
   omega_local_ = omega;
 
-  // Second-order kinematics with zero acceleration: data.a gives the drift terms J̇ v.
-  pinocchio::forwardKinematics(model, data, q_, v_, impl_->a_zero);
-  pinocchio::computeJointJacobians(model, data);
+  // Two passes of Pinocchio, no more: the CRBA (world convention) leaves the joint placements
+  // data.oMi and the joint Jacobians data.J, and the RNEA of the nonlinear effects leaves the
+  // joints' velocities data.v and their accelerations with gravity, data.a_gf (local frames,
+  // qdd = 0). The drift terms J̇ v need data.a without gravity: a_i = a_gf,i + iXo g, and g (a
+  // pure linear acceleration in W) seen from joint i is (R_i^T g, 0). A separate forward
+  // kinematics and computeJointJacobians would repeat both forward passes (2 us of a 5 us update).
+  pinocchio::crba(model, data, q_, pinocchio::Convention::WORLD);
+  h_ = pinocchio::nonLinearEffects(model, data, q_, v_);
+  const Eigen::Vector3d g = model.gravity.linear();
+  for (pinocchio::JointIndex j = 1; j < static_cast<pinocchio::JointIndex>(model.njoints); ++j) {
+    data.a[j] = data.a_gf[j];
+    data.a[j].linear() += data.oMi[j].rotation().transpose() * g;
+  }
   R_wb_ = data.oMi[1].rotation();
   yaw_ = std::atan2(R_wb_(1, 0), R_wb_(0, 0));
   const double c = std::cos(yaw_), s = std::sin(yaw_);
@@ -267,10 +277,8 @@ void RobotModel::update_unchecked(const Eigen::Ref<const Eigen::Vector4d>& quat,
   base_rot_jac_ = jac6_.bottomRows<3>();
   base_rot_drift_ = pinocchio::getAcceleration(model, data, 1, pinocchio::LOCAL_WORLD_ALIGNED).angular();
 
-  pinocchio::crba(model, data, q_, pinocchio::Convention::WORLD);
   M_.triangularView<Eigen::Upper>() = data.M.triangularView<Eigen::Upper>();
   M_.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>();
-  h_ = pinocchio::nonLinearEffects(model, data, q_, v_);
   updated_ = true;
 }
 

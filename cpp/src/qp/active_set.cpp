@@ -49,6 +49,8 @@ ActiveSetBackend::ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& 
       r_(Vector::Zero(n)),
       u_(Vector::Zero(n + 1)),
       tmp_(Vector::Zero(n)),
+      reg_eff_(Vector::Zero(n)),
+      lin_(Vector::Zero(n)),
       active_(n + 1, -1),
       is_active_(m_max_, 0),
       M_(RowMatrix::Zero(n_eq, n)),
@@ -61,7 +63,7 @@ ActiveSetBackend::ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& 
       ukey_(2 * n, -1),
       c_of_key_(2 * (n_in + n), -1),
       last_keys_(n + 1, -1),
-      hints_(n + 1, -1) {
+      hints_(2 * (n + 1), -1) {
 }
 
 bool ActiveSetBackend::chain_after(const QpBackend* prev, int shared_rows) {
@@ -94,7 +96,8 @@ QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
     for (int j = 0; j < nz; ++j) CZ_.col(j) = p.C.col(nonbasic_[j]);
     if (r > 0) {
       for (int i = 0; i < r; ++i) CB_.col(i) = p.C.col(basic_[i]);
-      CZ_.leftCols(nz).noalias() -= CB_.leftCols(r) * K_.topLeftCorner(r, nz);
+      auto CZ = CZ_.leftCols(nz);
+      subtract_product(CZ, CB_.leftCols(r), r, nz);
     }
     cx_.noalias() = p.C * xp_;
   }
@@ -123,6 +126,20 @@ QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
   return QpStatus::Solved;
 }
 
+// X -= Y K (Y: rows x r, K_'s top r x nz), column by column as axpys over Y's contiguous columns.
+// Eigen's general product packs and blocks at these sizes (rows + r + nz > 20), which costs more
+// than the product itself (2.7 % of a closed-loop run, measured).
+template <typename XT, typename YT>
+void ActiveSetBackend::subtract_product(XT& X, const YT& Y, int r, int nz) const {
+  for (int j = 0; j < nz; ++j) {
+    auto x = X.col(j);
+    for (int i = 0; i < r; ++i) {
+      const double k = K_(i, j);
+      if (k != 0.0) x.noalias() -= k * Y.col(i);
+    }
+  }
+}
+
 // Reduced cost from H, using Z's structure (identity on N, -K on B): H Z = H_N - H_B K and
 // Z^T (H Z) = (H Z)_N - K^T (H Z)_B. H is symmetric, so its columns are its rows.
 void ActiveSetBackend::reduced_cost_hessian(const QpProblem& p) {
@@ -130,7 +147,8 @@ void ActiveSetBackend::reduced_cost_hessian(const QpProblem& p) {
   for (int j = 0; j < nz; ++j) HZ_.col(j) = p.H.row(nonbasic_[j]).transpose();
   if (r > 0) {
     for (int i = 0; i < r; ++i) HB_.col(i) = p.H.row(basic_[i]).transpose();
-    HZ_.leftCols(nz).noalias() -= HB_.leftCols(r) * K_.topLeftCorner(r, nz);
+    auto HZ = HZ_.leftCols(nz);
+    subtract_product(HZ, HB_.leftCols(r), r, nz);
   }
   for (int j = 0; j < nz; ++j) G_.row(j).head(nz) = HZ_.row(nonbasic_[j]).head(nz);
   tmp_.noalias() = p.H * xp_;
@@ -145,6 +163,9 @@ void ActiveSetBackend::reduced_cost_hessian(const QpProblem& p) {
 // Reduced cost from the least-squares form: with FZ = F_N - F_B K,
 // Z^T H Z = FZ^T FZ + diag(reg_N) + K^T diag(reg_B) K, and the gradient at x_p is
 // F^T (F x_p - f) + reg o x_p. Forming H (n^2 r) is never needed.
+// A row of F with one nonzero a, at column c (a postural task's row, a force's own task), adds
+// a^2 to H_cc and -a f_i to g_c: it joins the diagonal term (reg_eff) and a linear term, and
+// only the other rows go through FZ (in S1, 12 of HyQ's 27 rows; all of S3's postural level).
 void ActiveSetBackend::reduced_cost_least_squares(const QpProblem& p) {
   const int nz = nz_, r = rank_, nr = static_cast<int>(p.f.size());
   if (FZ_.rows() < nr) {  // sized at the first solve: a level's row count never changes
@@ -152,31 +173,60 @@ void ActiveSetBackend::reduced_cost_least_squares(const QpProblem& p) {
     FB_.resize(nr, n_);
     res_.resize(nr);
   }
-  auto FZ = FZ_.topLeftCorner(nr, nz);
-  for (int j = 0; j < nz; ++j) FZ.col(j) = p.F.col(nonbasic_[j]);
-  if (r > 0) {
-    auto FB = FB_.topLeftCorner(nr, r);
-    for (int i = 0; i < r; ++i) FB.col(i) = p.F.col(basic_[i]);
-    FZ.noalias() -= FB * K_.topLeftCorner(r, nz);
+  if (static_cast<int>(drow_.size()) < nr) drow_.resize(nr);  // also at the first solve only
+  reg_eff_ = p.reg;
+  lin_.setZero();
+  int nd = 0;
+  for (int i = 0; i < nr; ++i) {
+    const double* row = &p.F(i, 0);
+    int c = -1, count = 0;
+    for (int j = 0; j < n_ && count < 2; ++j) {
+      if (row[j] != 0.0) {
+        c = j;
+        ++count;
+      }
+    }
+    if (count == 1) {
+      reg_eff_[c] += row[c] * row[c];
+      lin_[c] += row[c] * p.f[i];
+    } else if (count == 2) {
+      drow_[nd++] = i;
+    }  // a zero row adds a constant
+  }
+  auto FZ = FZ_.topLeftCorner(nd, nz);
+  for (int k = 0; k < nd; ++k) {
+    const double* row = &p.F(drow_[k], 0);
+    for (int j = 0; j < nz; ++j) FZ(k, j) = row[nonbasic_[j]];
+  }
+  if (r > 0 && nd > 0) {
+    auto FB = FB_.topLeftCorner(nd, r);
+    for (int k = 0; k < nd; ++k) {
+      const double* row = &p.F(drow_[k], 0);
+      for (int i = 0; i < r; ++i) FB(k, i) = row[basic_[i]];
+    }
+    subtract_product(FZ, FB, r, nz);
   }
   // Only the lower triangle: the Cholesky factorization reads nothing else.
   // (Dot products of FZ's contiguous columns: twice as fast as Eigen's rankUpdate at these sizes.)
   auto G = G_.topLeftCorner(nz, nz);
   for (int j = 0; j < nz; ++j) {
     for (int i = j; i < nz; ++i) G(i, j) = FZ.col(i).dot(FZ.col(j));
-    G(j, j) += p.reg[nonbasic_[j]];
+    G(j, j) += reg_eff_[nonbasic_[j]];
   }
   if (r > 0) {
-    auto KD = HZB_.topLeftCorner(r, nz);  // diag(sqrt(reg_B)) K
-    for (int i = 0; i < r; ++i) KD.row(i) = std::sqrt(p.reg[basic_[i]]) * K_.row(i).head(nz);
+    auto KD = HZB_.topLeftCorner(r, nz);  // diag(sqrt(reg_eff_B)) K
+    for (int i = 0; i < r; ++i) KD.row(i) = std::sqrt(reg_eff_[basic_[i]]) * K_.row(i).head(nz);
     for (int j = 0; j < nz; ++j) {
       for (int i = j; i < nz; ++i) G(i, j) += KD.col(i).dot(KD.col(j));
     }
   }
-  res_.head(nr).noalias() = p.F * xp_;
-  res_.head(nr) -= p.f;
-  tmp_.noalias() = p.F.transpose() * res_.head(nr);
-  tmp_ += p.reg.cwiseProduct(xp_);
+  // tmp = F^T (F x_p - f) + reg o x_p: the dense rows' part, then the diagonal's.
+  tmp_ = reg_eff_.cwiseProduct(xp_) - lin_;
+  for (int k = 0; k < nd; ++k) {
+    const auto row = p.F.row(drow_[k]);
+    const double res = row.dot(xp_) - p.f[drow_[k]];
+    tmp_ += res * row.transpose();
+  }
   reduce_gradient();
 }
 

@@ -46,6 +46,9 @@ class ActiveSetBackend final : public QpBackend {
   // Z^T H Z = FZ^T FZ + diag(reg_N) + K^T diag(reg_B) K, and the gradient at x_p is
   // F^T (F x_p - f) + reg o x_p. Forming H (n^2 r) is never needed.
   void reduced_cost_least_squares(const QpProblem& p);
+  // X -= Y K_(0:r, 0:nz), as axpys over Y's columns.
+  template <typename XT, typename YT>
+  void subtract_product(XT& X, const YT& Y, int r, int nz) const;
   // a = Z^T tmp = tmp_N - K^T tmp_B.
   void reduce_gradient();
   // x = x_p + Z y spans the solutions of A x = b with the fixed variables (lb = ub) at their
@@ -66,9 +69,13 @@ class ActiveSetBackend final : public QpBackend {
   // O(nz^2). A basic variable's row of Z is dense.
   void add_unit_row(int i, double lo, double hi);
   QpStatus goldfarb_idnani(int nz);
-  // J = L^-T from G_'s factor, the unconstrained minimum, then the dual steps (hinted: the
-  // level above's active constraints first).
-  QpStatus dual_iterations(int nz, bool hinted);
+  // Hints, as constraints of this problem, into hints_: the level above's active constraints
+  // (active_set_hints, a chained level), then those of this back-end's previous solve
+  // (active_set_warm_start), each once. Returns their count.
+  int collect_hints();
+  // J = L^-T from G_'s factor, the unconstrained minimum, then the dual steps (the first
+  // n_hints of hints_ tried first).
+  QpStatus dual_iterations(int nz, int n_hints);
 
   double feas_tol(int c) const { return 1e-9 * (1.0 + std::abs(bound(c))); }
 
@@ -112,6 +119,8 @@ class ActiveSetBackend final : public QpBackend {
   Vector a_;
   Matrix J_, R_, N_;
   Vector bn_, y_, d_, zdir_, r_, u_, tmp_;
+  Vector reg_eff_, lin_;     // reduced_cost_least_squares: reg plus F's one-nonzero rows; their f terms
+  std::vector<int> drow_;    // the other rows of F
   std::vector<int> active_;
   std::vector<char> is_active_;
   const ActiveSetBackend* prev_ = nullptr;

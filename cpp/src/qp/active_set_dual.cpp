@@ -79,16 +79,39 @@ QpStatus ActiveSetBackend::goldfarb_idnani(int nz) {
   Eigen::Ref<Matrix> G = G_.topLeftCorner(nz, nz);
   Eigen::LLT<Eigen::Ref<Matrix>> llt(G);
   if (llt.info() != Eigen::Success) return QpStatus::Failed;
-  const bool hinted = settings_.active_set_hints && prev_ != nullptr && prev_->n_last_ > 0;
-  const QpStatus status = dual_iterations(nz, hinted);
+  const int n_hints = collect_hints();
+  const QpStatus status = dual_iterations(nz, n_hints);
   // The hints change only the order in which violated constraints are added; at a degenerate
   // vertex (a lower level held by Eq. 13 where the level above left it) that order can end in
   // a step the rounding calls infeasible. Then the solve is redone in the most-violated order.
-  if (status == QpStatus::Solved || !hinted) return status;
-  return dual_iterations(nz, false);
+  if (status == QpStatus::Solved || n_hints == 0) return status;
+  return dual_iterations(nz, 0);
 }
 
-QpStatus ActiveSetBackend::dual_iterations(int nz, bool hinted) {
+int ActiveSetBackend::collect_hints() {
+  const bool from_above = settings_.active_set_hints && prev_ != nullptr && prev_->n_last_ > 0;
+  const bool from_last = settings_.active_set_warm_start && n_last_ > 0;
+  if (!from_above && !from_last) return 0;
+  for (int c = 0; c < m_; ++c) c_of_key_[dkey_[c]] = c;
+  for (int k = 0; k < mu_; ++k) c_of_key_[ukey_[k]] = m_ + k;
+  int n_hints = 0;
+  auto add = [&](const ActiveSetBackend& src) {
+    for (int h = 0; h < src.n_last_; ++h) {
+      int& c = c_of_key_[src.last_keys_[h]];
+      if (c >= 0) {  // a constraint of this problem, not yet hinted
+        hints_[n_hints++] = c;
+        c = -1;
+      }
+    }
+  };
+  if (from_above) add(*prev_);
+  if (from_last) add(*this);
+  for (int c = 0; c < m_; ++c) c_of_key_[dkey_[c]] = -1;
+  for (int k = 0; k < mu_; ++k) c_of_key_[ukey_[k]] = -1;
+  return n_hints;
+}
+
+QpStatus ActiveSetBackend::dual_iterations(int nz, int n_hints) {
   const auto& L = G_;  // its lower triangle holds L
   // J = L^-T: column c of J is row c of X = L^-1, and L X = I gives, row after row,
   // X(c, :) = (e_c - sum_{k<c} L(c, k) X(k, :)) / L(c, c): axpys over the contiguous columns
@@ -115,22 +138,6 @@ QpStatus ActiveSetBackend::dual_iterations(int nz, bool hinted) {
   for (int i = 0; i < m_all; ++i) is_active_[i] = 0;
   const int max_iter = settings_.max_iter;
   auto Jq = [&]() { return J_.topLeftCorner(nz, nz); };
-  // Hints: the constraints active at the level above's solution (a chained level), as
-  // constraints of this problem.
-  int n_hints = 0;
-  if (hinted) {
-    const ActiveSetBackend* src = prev_;
-    {
-      for (int c = 0; c < m_; ++c) c_of_key_[dkey_[c]] = c;
-      for (int k = 0; k < mu_; ++k) c_of_key_[ukey_[k]] = m_ + k;
-      for (int h = 0; h < src->n_last_; ++h) {
-        const int c = c_of_key_[src->last_keys_[h]];
-        if (c >= 0) hints_[n_hints++] = c;
-      }
-      for (int c = 0; c < m_; ++c) c_of_key_[dkey_[c]] = -1;
-      for (int k = 0; k < mu_; ++k) c_of_key_[ukey_[k]] = -1;
-    }
-  }
   auto finish = [&]() {
     for (int j = 0; j < q; ++j) last_keys_[j] = active_[j] < m_ ? dkey_[active_[j]] : ukey_[active_[j] - m_];
     n_last_ = q;

@@ -55,9 +55,14 @@ struct QpSettings {
   /// activeset: a cascade's level (chain_after) first adds, among the violated constraints,
   /// those active at the level above's solution, in their order, before searching for the most
   /// violated one. Any violated constraint is a valid step of the dual method, so the solution
-  /// is the same; the search is shorter. (A hinted solve that fails is redone without hints;
-  /// hints from a back-end's own previous solve were measured slower on random states.)
+  /// is the same; the search is shorter. (A hinted solve that fails is redone without hints.)
   bool active_set_hints = true;
+  /// activeset: then tries the constraints active at this back-end's own previous solution (the
+  /// last tick's, in a closed loop), in their order. Same solution; in a closed-loop HyQ trot S1
+  /// takes 1.27 dual steps per tick instead of 1.87 and its p99 solve time drops by a fifth, the
+  /// median is unchanged. Unrelated consecutive problems (random states) should
+  /// reset() the back-end (HierarchicalQp::reset_warm_start) instead: wrong hints cost steps.
+  bool active_set_warm_start = true;
 };
 
 }  // namespace legato
