@@ -117,7 +117,11 @@ int main(int argc, char** argv) {
       Row& row = rows[std::string(r.warm ? "warm" : "cold") + " S" + std::to_string(r.stack)];
       ++row.n;
       auto& s = solvers[{p.n(), p.n_eq(), p.n_in()}];
-      if (!s) s = legato::make_qp_backend("activeset", p.n(), p.n_eq(), p.n_in(), legato::QpSettings());
+      if (!s) {
+        legato::QpSettings cold;
+        cold.active_set_warm_start = false;  // repeated solves of one QP: no hints from the last
+        s = legato::make_qp_backend("activeset", p.n(), p.n_eq(), p.n_in(), cold);
+      }
       Vector x = Vector::Zero(p.n());
       double best = 1e300;
       legato::QpStatus st = legato::QpStatus::Failed;

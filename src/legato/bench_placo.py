@@ -36,10 +36,10 @@ def placo_python() -> str:
     return str(py)
 
 
-def compare_placo(n_states: int = 2000, chunk: int = 50, out=None) -> dict:
+def compare_placo(n_states: int = 2000, chunk: int = 100, out=None) -> dict:
     """Prints and returns PlaCo's and Legato's median tick [us] on the same random HyQ states.
     PlaCo (in its worker process, kept alive) and Legato's two stacks take the states in
-    alternating chunks of `chunk`: this machine's speed drifts by up to 40 % over seconds, and
+    alternating chunks of `chunk` (100): this machine's speed drifts by up to 40 % over seconds, and
     so both see the same moments. Legato's ticks are cold: each state is solved without the
     previous one's active set (the states are unrelated)."""
     out = out or sys.stdout

@@ -135,7 +135,9 @@ def compare_solvers(qps: list[RecordedQp], repeats: int = 3) -> dict:
         shape = (a["g"].size, a["b"].size, a["l"].size)
         s = solvers.get(shape)
         if s is None:
-            s = solvers[shape] = legato.QpSolver("activeset", *shape)
+            cold = legato.QpSettings()
+            cold.active_set_warm_start = False  # repeated solves of one QP: no hints from the last
+            s = solvers[shape] = legato.QpSolver("activeset", *shape, cold)
         best_c, best_p = np.inf, np.inf
         for _ in range(repeats):
             t0 = time.perf_counter()

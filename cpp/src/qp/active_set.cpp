@@ -277,16 +277,38 @@ bool ActiveSetBackend::eliminate_rows(const QpProblem& p, int row0, int nz0, int
   double first = 0.0;
   const int kmax = std::min(r, nz0);
   for (int k = 0; k < kmax; ++k) {
+    // The pivot: the first entry of largest magnitude, rows first. Two passes: the largest
+    // magnitude with four independent maxima (a single running maximum with its index is one
+    // chain of dependent compares, 35 % of this function), then its first position.
+    double best = 0.0;
+    {
+      double m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0;
+      for (int i = k; i < r; ++i) {
+        const double* row = &M_(i, 0);
+        int j = k;
+        for (; j + 3 < nz0; j += 4) {
+          m0 = std::max(m0, std::abs(row[j]));
+          m1 = std::max(m1, std::abs(row[j + 1]));
+          m2 = std::max(m2, std::abs(row[j + 2]));
+          m3 = std::max(m3, std::abs(row[j + 3]));
+        }
+        for (; j < nz0; ++j) m0 = std::max(m0, std::abs(row[j]));
+      }
+      best = std::max(std::max(m0, m1), std::max(m2, m3));
+    }
     int bi = k, bj = k;
-    double best = -1.0;
-    for (int i = k; i < r; ++i) {  // (branch-free: the pivots' order is unpredictable)
-      const double* row = &M_(i, 0);
-      for (int j = k; j < nz0; ++j) {
-        const double a = std::abs(row[j]);
-        const bool gt = a > best;
-        best = gt ? a : best;
-        bi = gt ? i : bi;
-        bj = gt ? j : bj;
+    if (best > 0.0) {
+      bool found = false;
+      for (int i = k; i < r && !found; ++i) {
+        const double* row = &M_(i, 0);
+        for (int j = k; j < nz0; ++j) {
+          if (std::abs(row[j]) == best) {
+            bi = i;
+            bj = j;
+            found = true;
+            break;
+          }
+        }
       }
     }
     if (k == 0) first = best;
