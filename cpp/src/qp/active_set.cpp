@@ -80,6 +80,7 @@ bool ActiveSetBackend::chain_after(const QpBackend* prev, int shared_rows) {
 
 QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
   iterations_ = 0;
+  cz_valid_ = false;
   if (!eliminate_equalities(p)) return QpStatus::PrimalInfeasible;
   const int nz = nz_;
   const int r = rank_;
@@ -93,13 +94,35 @@ QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
   mu_ = 0;
   infeasible_rows_ = false;
   if (n_in_ > 0) {
-    for (int j = 0; j < nz; ++j) CZ_.col(j) = p.C.col(nonbasic_[j]);
-    if (r > 0) {
-      for (int i = 0; i < r; ++i) CB_.col(i) = p.C.col(basic_[i]);
-      auto CZ = CZ_.leftCols(nz);
-      subtract_product(CZ, CB_.leftCols(r), r, nz);
+    const ActiveSetBackend* q = prev_;
+    if (q != nullptr && q->cz_valid_ && q->last_C_ != nullptr && q->last_C_->rows() == p.C.rows() &&
+        *q->last_C_ == p.C) {
+      // A chained level with the level above's inequalities (a cascade's levels share them):
+      // Z = Z0 Z' with Z' = [-K'; I] on (pc_[0, rank'), pc_[rank', nz0)), so C Z = (C Z0) Z'
+      // and C xp = C xp0 + (C Z0) y_p, from the level above's C Z0 and C xp0. Costs
+      // n_in rank' nz instead of n_in r nz (S3's lower levels: r up to 21, rank' 3 to 12).
+      const int rk = new_rank_;
+      cx_ = q->cx_;
+      for (int b = 0; b < rk; ++b) cx_.noalias() += w_[b] * q->CZ_.col(pc_[b]);
+      for (int jj = 0; jj < nz; ++jj) {
+        auto c = CZ_.col(jj);
+        c = q->CZ_.col(pc_[rk + jj]);
+        for (int b = 0; b < rk; ++b) {
+          const double k = Kp_(b, jj);
+          if (k != 0.0) c.noalias() -= k * q->CZ_.col(pc_[b]);
+        }
+      }
+    } else {
+      for (int j = 0; j < nz; ++j) CZ_.col(j) = p.C.col(nonbasic_[j]);
+      if (r > 0) {
+        for (int i = 0; i < r; ++i) CB_.col(i) = p.C.col(basic_[i]);
+        auto CZ = CZ_.leftCols(nz);
+        subtract_product(CZ, CB_.leftCols(r), r, nz);
+      }
+      cx_.noalias() = p.C * xp_;
     }
-    cx_.noalias() = p.C * xp_;
+    cz_valid_ = true;
+    last_C_ = &p.C;
   }
   for (int i = 0; i < n_in_; ++i) add_row(i, p.l[i], p.u[i]);
   for (int i = 0; i < n_; ++i) {
@@ -364,6 +387,7 @@ bool ActiveSetBackend::eliminate_rows(const QpProblem& p, int row0, int nz0, int
   }
   // Compose: B = B0 + B', N = N' (in the order of Q); K = [K0_N' - K0_B' K'; K'].
   rank_ = r0 + rank;
+  new_rank_ = rank;
   for (int i = 0; i < r0; ++i) basic_[i] = basic0[i];
   for (int b = 0; b < rank; ++b) basic_[r0 + b] = nonbasic0[pc_[b]];
   for (int i = 0; i < n_; ++i) yidx_[i] = -1;

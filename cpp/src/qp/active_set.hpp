@@ -134,6 +134,12 @@ class ActiveSetBackend final : public QpBackend {
   // the keys active at the last solution, in the order they were added.
   std::vector<int> dkey_, ukey_, c_of_key_, last_keys_, hints_;
   int n_last_ = 0;
+  // The last solve's C Z and C xp are valid (cz_valid_) for the elimination it made; the next
+  // level of a cascade continues them when its C equals last_C_'s. new_rank_: the rows that
+  // eliminate_rows eliminated last (rank').
+  bool cz_valid_ = false;
+  const RowMatrix* last_C_ = nullptr;
+  int new_rank_ = 0;
   int nz_ = 0, rank_ = 0, m_ = 0, mu_ = 0, iterations_ = 0;
   bool infeasible_rows_ = false;
 };
