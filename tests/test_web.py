@@ -169,16 +169,28 @@ def _changed(a, b) -> float:
 
 
 def _settled(browser, timeout: float = 40.0):
-    """A screenshot once the page stops changing (software WebGL draws a few frames a second)."""
+    """A screenshot once the page stops changing (software WebGL draws a few frames a second):
+    three screenshots, a second apart, alike."""
     last, png = browser.screenshot()
+    still = 0
     end = time.time() + timeout
     while time.time() < end:
         time.sleep(1.0)
         img, png = browser.screenshot()
-        if _changed(img, last) < 0.001:
+        still = still + 1 if _changed(img, last) < 0.001 else 0
+        if still == 2:
             return img, png
         last = img
     raise TimeoutError("the page kept changing")
+
+
+def _wait_log(path, pattern: str, timeout: float = 30.0) -> None:
+    end = time.time() + timeout
+    while time.time() < end:
+        if re.search(pattern, path.read_text()):
+            return
+        time.sleep(0.2)
+    raise TimeoutError(f"the server did not print {pattern!r}: {path.read_text()[-2000:]}")
 
 
 def _view(img):
@@ -201,6 +213,7 @@ def test_live_web_viewer_in_headless_chromium(tmp_path):
         browser.wait_for("document.body && document.body.innerText.includes('mode walking')", 90)
         browser.wait_for("document.querySelector('canvas') !== null", 30)
         browser.js(_click_label("pause"))
+        _wait_log(tmp_path / "server.log", r"web: paused at")  # no frame is sent after this
         shown, png = _settled(browser)  # the paused robot, every mesh and the sky loaded
         (tmp_path / "shown.png").write_bytes(png)
         browser.js(_click_label("robot"))

@@ -431,10 +431,13 @@ class WebRun:
             self._sample(sim)
         if k % self._frame_every == 0:
             self._frame(sim, k)
-        while self.paused.is_set() and not self.quit.is_set():
-            time.sleep(0.05)
-            self.teleop.apply(sim.ctrl)
-            self.pacer.reset()
+        if self.paused.is_set():
+            print(f"web: paused at t {sim.data.time:.3f} s", file=self.out, flush=True)
+            while self.paused.is_set() and not self.quit.is_set():
+                time.sleep(0.05)
+                self.teleop.apply(sim.ctrl)
+                self.pacer.reset()
+            print("web: resumed", file=self.out, flush=True)
         if self.quit.is_set():
             raise KeyboardInterrupt
         self.pacer.wait(k * sim.dt)
