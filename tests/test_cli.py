@@ -1,5 +1,6 @@
 """The README's commands: `legato demo` (HyQ trotting), `legato run`, `legato wbc-demo`."""
 import json
+from pathlib import Path
 
 import numpy as np
 
@@ -61,3 +62,14 @@ def test_bench_wbc_compare_and_loop_commands(tmp_path, capsys):
     assert main(["bench", "loop", "--duration", "0.5", "--repeats", "1", "--stacks", "S1"]) == 0
     out = capsys.readouterr().out
     assert "S1    python yes" in out and "C++ loop x" in out
+    # benchmarks/ab_installs.py reads the lines `legato bench wbc` prints: its patterns must match.
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("ab_installs", Path(__file__).parents[1] / "benchmarks" / "ab_installs.py")
+    ab = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(ab)
+    assert main(["bench", "wbc", "--states", "80", "--duration", "0.5"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    parsed = {(m.group(1), kind) for line in lines for kind, pat in (("cold", ab.COLD), ("warm", ab.WARM))
+              if (m := pat.match(line))}
+    assert parsed == {("S1", "cold"), ("S3", "cold"), ("S1", "warm"), ("S3", "warm")}, lines
