@@ -86,6 +86,8 @@ void bind_controller(nb::module_& m) {
       .def_rw("foothold_feedback_gain", &P::foothold_feedback_gain)
       .def_rw("torque_limits_release_error", &P::torque_limits_release_error)
       .def_rw("torque_limits_release_time", &P::torque_limits_release_time)
+      .def_rw("torque_limits_speed", &P::torque_limits_speed)
+      .def_rw("max_command_lateral_speed", &P::max_command_lateral_speed)
       .def_rw("foothold_feedback_max", &P::foothold_feedback_max)
       .def_rw("foothold_feedback_time", &P::foothold_feedback_time)
       .def_rw("velocity_filter_time", &P::velocity_filter_time)
@@ -198,7 +200,7 @@ void bind_controller(nb::module_& m) {
              c.set_parameters(with_changes(p ? *p : c.parameters(), changes));
            }, "parameters"_a = nb::none(), "changes"_a,
            "New parameters (a LocomotionParameters, or keyword changes to the current ones), checked; "
-           "dt, nominal_posture, rest_posture, torque_limits and center_footholds_on_com are fixed.")
+           "dt, nominal_posture, rest_posture, torque_limits, torque_limits_speed's finiteness and center_footholds_on_com are fixed.")
       .def_prop_ro("mode", &C::mode)
       .def_prop_ro("stack", [](const C& c) { return std::string(to_string(c.stack_kind())); })
       .def_prop_ro("walk_requested", &C::walk_requested)
@@ -224,6 +226,7 @@ void bind_controller(nb::module_& m) {
       .def_prop_ro("terrain_inclination", &C::terrain_inclination, nb::rv_policy::copy)
       .def_prop_ro("estimated_velocity", &C::estimated_velocity, nb::rv_policy::copy)
       .def_prop_ro("released_ticks", &C::released_ticks)
+      .def_prop_ro("torque_limits_engaged", &C::torque_limits_engaged)
       .def_prop_ro("torques", &C::torques, nb::rv_policy::reference_internal)
       .def_prop_ro("late_touchdowns", &C::late_touchdowns)
       .def_prop_ro("touchdowns", &C::touchdowns)

@@ -16,6 +16,18 @@ void bind_gait(nb::module_& m) {
       .def_rw("duty_factor", &Gait::duty_factor)
       .def_rw("liftoff_phase", &Gait::liftoff_phase)
       .def_rw("max_speed", &Gait::max_speed)
+      .def_rw("fast_speed", &Gait::fast_speed)
+      .def_rw("fast_from_speed", &Gait::fast_from_speed)
+      .def_rw("fast_cycle_time", &Gait::fast_cycle_time)
+      .def_rw("fast_duty_factor", &Gait::fast_duty_factor)
+      .def_prop_ro("speed_adapted", &Gait::speed_adapted)
+      .def("timing_at", [](const Gait& g, double v) {
+             double T, df;
+             g.timing_at(v, T, df);
+             return std::make_pair(T, df);
+           }, "speed"_a, "(cycle_time [s], duty_factor) at speed [m/s] (|v_xy| + |yaw rate| r_hip).")
+      .def("reach_speed", &Gait::reach_speed, "max_stride"_a, "limit"_a = 1e3,
+           "The fastest speed [m/s] at which a stance foot travels at most max_stride [m] in one stance.")
       .def_prop_ro("swing_time", &Gait::swing_time)
       .def_prop_ro("stance_time", &Gait::stance_time)
       .def_prop_ro("swing_frequency", &Gait::swing_frequency)
@@ -27,7 +39,12 @@ void bind_gait(nb::module_& m) {
         return "Gait(name='" + g.name + "', cycle_time=" + std::to_string(g.cycle_time) +
                ", duty_factor=" + std::to_string(g.duty_factor) + ", liftoff_phase=" +
                format_vector(Eigen::Map<const Vector>(g.liftoff_phase.data(), g.liftoff_phase.size())) +
-               (g.max_speed > 0.0 ? ", max_speed=" + std::to_string(g.max_speed) : std::string()) + ")";
+               (g.max_speed > 0.0 ? ", max_speed=" + std::to_string(g.max_speed) : std::string()) +
+               (g.fast_speed > 0.0 ? ", fast_speed=" + std::to_string(g.fast_speed) + ", fast_from_speed=" +
+                                         std::to_string(g.fast_from_speed) + ", fast_cycle_time=" +
+                                         std::to_string(g.fast_cycle_time) + ", fast_duty_factor=" +
+                                         std::to_string(g.fast_duty_factor)
+                                   : std::string()) + ")";
       });
   nb::class_<GaitScheduler>(m, "GaitScheduler")
       .def(nb::init<int, const Gait&>(), "n_legs"_a, "gait"_a)
@@ -41,7 +58,9 @@ void bind_gait(nb::module_& m) {
            }, "dt"_a, "Advances the clock; returns 1 for each leg whose lift-off phase was crossed.")
       .def("set_gait", &GaitScheduler::set_gait, "gait"_a)
       .def("set_timing", &GaitScheduler::set_timing, "cycle_time"_a, "duty_factor"_a)
+      .def("set_speed", &GaitScheduler::set_speed, "speed"_a)
       .def_prop_ro("gait", &GaitScheduler::gait, nb::rv_policy::copy)
+      .def_prop_ro("nominal_gait", &GaitScheduler::nominal_gait, nb::rv_policy::copy)
       .def_prop_ro("gait_change_pending", &GaitScheduler::gait_change_pending)
       .def_prop_ro("phase", &GaitScheduler::phase)
       .def_prop_ro("cycles", &GaitScheduler::cycles);

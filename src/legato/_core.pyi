@@ -879,6 +879,43 @@ class Gait:
     def max_speed(self, arg: float, /) -> None: ...
 
     @property
+    def fast_speed(self) -> float: ...
+
+    @fast_speed.setter
+    def fast_speed(self, arg: float, /) -> None: ...
+
+    @property
+    def fast_from_speed(self) -> float: ...
+
+    @fast_from_speed.setter
+    def fast_from_speed(self, arg: float, /) -> None: ...
+
+    @property
+    def fast_cycle_time(self) -> float: ...
+
+    @fast_cycle_time.setter
+    def fast_cycle_time(self, arg: float, /) -> None: ...
+
+    @property
+    def fast_duty_factor(self) -> float: ...
+
+    @fast_duty_factor.setter
+    def fast_duty_factor(self, arg: float, /) -> None: ...
+
+    @property
+    def speed_adapted(self) -> bool: ...
+
+    def timing_at(self, speed: float) -> tuple[float, float]:
+        """
+        (cycle_time [s], duty_factor) at speed [m/s] (|v_xy| + |yaw rate| r_hip).
+        """
+
+    def reach_speed(self, max_stride: float, limit: float = 1000.0) -> float:
+        """
+        The fastest speed [m/s] at which a stance foot travels at most max_stride [m] in one stance.
+        """
+
+    @property
     def swing_time(self) -> float: ...
 
     @property
@@ -919,8 +956,13 @@ class GaitScheduler:
 
     def set_timing(self, cycle_time: float, duty_factor: float) -> None: ...
 
+    def set_speed(self, speed: float) -> None: ...
+
     @property
     def gait(self) -> Gait: ...
+
+    @property
+    def nominal_gait(self) -> Gait: ...
 
     @property
     def gait_change_pending(self) -> bool: ...
@@ -1267,6 +1309,18 @@ class LocomotionParameters:
 
     @torque_limits_release_time.setter
     def torque_limits_release_time(self, arg: float, /) -> None: ...
+
+    @property
+    def torque_limits_speed(self) -> float: ...
+
+    @torque_limits_speed.setter
+    def torque_limits_speed(self, arg: float, /) -> None: ...
+
+    @property
+    def max_command_lateral_speed(self) -> float: ...
+
+    @max_command_lateral_speed.setter
+    def max_command_lateral_speed(self, arg: float, /) -> None: ...
 
     @property
     def foothold_feedback_max(self) -> float: ...
@@ -1630,7 +1684,7 @@ class LocomotionController:
 
     def set_parameters(self, parameters: LocomotionParameters | None = None, **changes) -> None:
         """
-        New parameters (a LocomotionParameters, or keyword changes to the current ones), checked; dt, nominal_posture, rest_posture, torque_limits and center_footholds_on_com are fixed.
+        New parameters (a LocomotionParameters, or keyword changes to the current ones), checked; dt, nominal_posture, rest_posture, torque_limits, torque_limits_speed's finiteness and center_footholds_on_com are fixed.
         """
 
     @property
@@ -1702,6 +1756,9 @@ class LocomotionController:
 
     @property
     def released_ticks(self) -> int: ...
+
+    @property
+    def torque_limits_engaged(self) -> bool: ...
 
     @property
     def torques(self) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]: ...

@@ -31,7 +31,8 @@ __all__ = ["make_locomotion", "profile_gaits", "locomotion_parameters", "command
 
 _GAIT_FACTORIES = {"trot": Gait.trot, "crawl": Gait.crawl}
 #: [gaits.NAME] keys of a profile.
-GAIT_KEYS = ("cycle_time", "duty_factor", "liftoff_phase", "max_speed")
+GAIT_KEYS = ("cycle_time", "duty_factor", "liftoff_phase", "max_speed", "fast_speed", "fast_from_speed",
+             "fast_cycle_time", "fast_duty_factor")
 #: [gains] keys of a profile (Sec. 5): LocomotionParameters fields.
 GAIN_KEYS = ("stance_kp", "stance_kd", "swing_kp", "swing_kd", "orientation_kp", "orientation_kd")
 
@@ -59,8 +60,9 @@ def profile_gaits(profile: RobotProfile) -> list[Gait]:
                 f"profile {profile.name}: gait {name!r} needs a liftoff_phase list (one phase in "
                 f"[0, 1) per foot, in the order {profile.feet})"
             )
-        if "max_speed" in spec:
-            g.max_speed = float(spec["max_speed"])
+        for key in ("max_speed", "fast_speed", "fast_from_speed", "fast_cycle_time", "fast_duty_factor"):
+            if key in spec:
+                setattr(g, key, float(spec[key]))
         g.validate(len(profile.feet))
         gaits.append(g)
     gaits.sort(key=lambda g: g.name != "trot")
@@ -136,12 +138,14 @@ def envelope(robot: str | RobotProfile = "hyq") -> dict:
     r_hip = max(float(np.linalg.norm(np.asarray(model.hip_position_base(i))[:2])) for i in range(model.n_feet))
     gaits = {}
     for g in profile_gaits(profile):
-        reach = p.max_stride / g.stance_time  # |v| + |yaw rate| r_hip
-        if g.max_speed > 0:
-            reach = min(reach, g.max_speed)
+        reach = g.reach_speed(p.max_stride)  # |v| + |yaw rate| r_hip, within max_speed, at the timing of that speed
         gaits[g.name] = {"reach": reach, "speed": min(reach, p.max_command_speed),
+                         "lateral_speed": min(reach, p.max_command_speed, p.max_command_lateral_speed),
                          "yaw_rate": min(reach / r_hip, p.max_command_yaw_rate),
                          "cycle_time": g.cycle_time, "duty_factor": g.duty_factor}
+        if g.speed_adapted:
+            gaits[g.name]["fast"] = {"speed": g.fast_speed, "from_speed": g.fast_from_speed,
+                                     "cycle_time": g.fast_cycle_time, "duty_factor": g.fast_duty_factor}
     return {"robot": profile.name, "hip_radius": r_hip, "gaits": gaits, "tilt": p.tilt_envelope,
             "height": (p.min_height_fraction * p.nominal_height, p.max_height_fraction * p.nominal_height),
             "nominal_height": p.nominal_height, "step_height": (p.step_height, p.max_step_height)}

@@ -7,13 +7,12 @@
 
 namespace legato {
 
-void CommandShaper::shape_twist(const Eigen::Vector3d& command, double stance_time, double max_speed,
-                                double hip_radius, const LocomotionParameters& p) {
+void CommandShaper::shape_twist(const Eigen::Vector3d& command, const Gait& gait, double hip_radius,
+                                const LocomotionParameters& p) {
   Eigen::Vector3d target = command;
   // The legs' reach: a stance foot travels |v| T_stance relative to the base; and the gait's cap.
   const double v = target.head<2>().norm() + std::abs(target.z()) * hip_radius;
-  double v_max = p.max_stride / stance_time;
-  if (max_speed > 0.0) v_max = std::min(v_max, max_speed);
+  const double v_max = gait.reach_speed(p.max_stride, v);
   twist_clamped_ = 0;
   if (v > v_max) {
     target *= v_max / v;
@@ -21,8 +20,15 @@ void CommandShaper::shape_twist(const Eigen::Vector3d& command, double stance_ti
   }
   // The envelope's own bounds, the direction kept.
   const double speed = target.head<2>().norm(), yaw = std::abs(target.z());
-  const double k = std::min(speed > p.max_command_speed ? p.max_command_speed / speed : 1.0,
-                            yaw > p.max_command_yaw_rate ? p.max_command_yaw_rate / yaw : 1.0);
+  double k = std::min(speed > p.max_command_speed ? p.max_command_speed / speed : 1.0,
+                      yaw > p.max_command_yaw_rate ? p.max_command_yaw_rate / yaw : 1.0);
+  if (std::isfinite(p.max_command_lateral_speed)) {
+    // The ellipse (vx / max_command_speed)^2 + (vy / max_command_lateral_speed)^2 <= 1.
+    const double ex = std::isfinite(p.max_command_speed) ? target.x() / p.max_command_speed : 0.0;
+    const double ey = target.y() / p.max_command_lateral_speed;
+    const double r = std::sqrt(ex * ex + ey * ey);
+    if (r > 1.0) k = std::min(k, 1.0 / r);
+  }
   if (k < 1.0) {
     target *= k;
     twist_clamped_ = kTwistScaled;

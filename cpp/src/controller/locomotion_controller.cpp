@@ -89,8 +89,10 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
   }
   apply_task_parameters();
   Stack s = tasks_.stack(stack_kind_, s1_weights);
-  if (params_.torque_limits) {
+  if (params_.torque_limits || std::isfinite(params_.torque_limits_speed)) {
     torque_limits_ = std::make_shared<TorqueLimitsConstraint>(*model_);
+    if (!params_.torque_limits) torque_limits_->set_scale(10.0);  // engaged by speed only
+    released_ = !params_.torque_limits;
     s = s << torque_limits_;
   }
   wbc_ = std::make_unique<WholeBodyController>(model_, contacts_, s, settings);
@@ -118,6 +120,8 @@ void LocomotionController::set_parameters(const LocomotionParameters& params) {
             (p.rest_posture.size() == 0 || p.rest_posture == params_.rest_posture),
         "rest_posture");
   fixed(p.torque_limits == params_.torque_limits, "torque_limits");
+  fixed(std::isfinite(p.torque_limits_speed) == std::isfinite(params_.torque_limits_speed),
+        "torque_limits_speed (finite or infinite)");
   fixed(p.center_footholds_on_com == params_.center_footholds_on_com, "center_footholds_on_com");
   params_ = p;
   apply_task_parameters();
@@ -296,7 +300,8 @@ void LocomotionController::locomote() {
   // otherwise asks the first stride for the full speed) and the legs' reach.
   const bool walking = mode_ == LocomotionMode::Walking;
   shaper_.shape_twist(walking && walk_requested_ ? command_.twist : Eigen::Vector3d::Zero(),
-                      scheduler_.gait().stance_time(), scheduler_.gait().max_speed, hip_radius_, params_);
+                      scheduler_.nominal_gait(), hip_radius_, params_);
+  scheduler_.set_speed(shaper_.twist().head<2>().norm() + std::abs(shaper_.twist().z()) * hip_radius_);
   if (walking) {
     step_gait();
     plan_swings();
@@ -417,19 +422,28 @@ void LocomotionController::set_task_references() {
 }
 
 void LocomotionController::apply_torques() {
-  if (torque_limits_ && params_.torque_limits_release_error > 0.0) {
+  if (torque_limits_) {
     const bool walking = mode_ == LocomotionMode::Walking;
-    if (walking && velocity_error_ > params_.torque_limits_release_error) {
-      release_left_ = params_.torque_limits_release_time;
-    } else {
-      release_left_ = std::max(0.0, release_left_ - params_.dt);
+    if (params_.torque_limits_release_error > 0.0) {
+      if (walking && velocity_error_ > params_.torque_limits_release_error) {
+        release_left_ = params_.torque_limits_release_time;
+      } else {
+        release_left_ = std::max(0.0, release_left_ - params_.dt);
+      }
     }
-    const bool release = walking && release_left_ > 0.0;
+    const double speed = shaper_.twist().head<2>().norm() + std::abs(shaper_.twist().z()) * hip_radius_;
+    if (walking && speed >= params_.torque_limits_speed) {
+      speed_limited_ = true;
+    } else if (!walking || speed < 0.9 * params_.torque_limits_speed) {
+      speed_limited_ = false;
+    }
+    const bool pushed = walking && release_left_ > 0.0;
+    const bool release = !(params_.torque_limits || speed_limited_) || pushed;
     if (release != released_) {
       torque_limits_->set_scale(release ? 10.0 : 1.0);
       released_ = release;
     }
-    if (released_) ++released_ticks_;
+    if (pushed) ++released_ticks_;
   }
   wbc_->compute();  // its torques are within the effort limits; a failed tick repeats the last good
   const Vector& tau = wbc_->torques();

@@ -80,6 +80,14 @@ void LocomotionParameters::validate(int n, int n_feet) const {
   }
   detail::check_non_negative(torque_limits_release_error, "LocomotionParameters.torque_limits_release_error", "m/s");
   detail::check_positive(torque_limits_release_time, "LocomotionParameters.torque_limits_release_time");
+  if (!(max_command_lateral_speed > 0.0)) {
+    throw InvalidParameterError("LocomotionParameters.max_command_lateral_speed must be > 0 m/s (infinity: no bound), got " +
+                                std::to_string(max_command_lateral_speed));
+  }
+  if (!(torque_limits_speed > 0.0)) {
+    throw InvalidParameterError("LocomotionParameters.torque_limits_speed must be > 0 m/s (infinity: never), got " +
+                                std::to_string(torque_limits_speed));
+  }
   detail::check_non_negative(foothold_feedback_gain, "LocomotionParameters.foothold_feedback_gain", "s");
   detail::check_non_negative(foothold_feedback_max, "LocomotionParameters.foothold_feedback_max", "m");
   detail::check_positive(foothold_feedback_time, "LocomotionParameters.foothold_feedback_time");

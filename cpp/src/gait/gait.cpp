@@ -20,6 +20,24 @@ void Gait::validate(int n_legs) const {
     throw InvalidParameterError("gait '" + name + "': max_speed must be a finite number >= 0 m/s (0: no cap), got " +
                                 std::to_string(max_speed));
   }
+  if (!(fast_speed >= 0.0) || !std::isfinite(fast_speed)) {
+    throw InvalidParameterError("gait '" + name + "': fast_speed must be a finite number >= 0 m/s (0: fixed timing), got " +
+                                std::to_string(fast_speed));
+  }
+  if (fast_speed > 0.0) {
+    if (!(fast_cycle_time > 0.0) || !std::isfinite(fast_cycle_time)) {
+      throw InvalidParameterError("gait '" + name + "': with fast_speed, fast_cycle_time must be a finite number > 0 s, got " +
+                                  std::to_string(fast_cycle_time));
+    }
+    if (!(fast_duty_factor > 0.0 && fast_duty_factor < 1.0)) {
+      throw InvalidParameterError("gait '" + name + "': with fast_speed, fast_duty_factor must be in (0, 1), got " +
+                                  std::to_string(fast_duty_factor));
+    }
+    if (!(fast_from_speed >= 0.0 && fast_from_speed < fast_speed)) {
+      throw InvalidParameterError("gait '" + name + "': fast_from_speed must be in [0, fast_speed = " +
+                                  std::to_string(fast_speed) + ") m/s, got " + std::to_string(fast_from_speed));
+    }
+  }
   if (static_cast<int>(liftoff_phase.size()) != n_legs) {
     throw DimensionError("gait '" + name + "': liftoff_phase must have one entry per leg (" +
                          std::to_string(n_legs) + "), got " + std::to_string(liftoff_phase.size()));
@@ -31,6 +49,33 @@ void Gait::validate(int n_legs) const {
                                   "] must be in [0, 1), got " + std::to_string(p));
     }
   }
+}
+
+void Gait::timing_at(double v, double& T, double& df) const {
+  T = cycle_time;
+  df = duty_factor;
+  if (fast_speed <= 0.0 || v <= fast_from_speed) return;
+  const double s = std::min(1.0, (v - fast_from_speed) / (fast_speed - fast_from_speed));
+  T += s * (fast_cycle_time - cycle_time);
+  df += s * (fast_duty_factor - duty_factor);
+}
+
+double Gait::reach_speed(double max_stride, double limit) const {
+  if (max_speed > 0.0) limit = std::min(limit, max_speed);
+  if (!speed_adapted()) return std::min(limit, max_stride / stance_time());
+  auto fits = [&](double v) {
+    double T, df;
+    timing_at(v, T, df);
+    return v * T * df <= max_stride;
+  };
+  if (fits(limit)) return limit;
+  // Bisection for the boundary below `limit` (v T_stance(v) is continuous, 0 at v = 0).
+  double lo = 0.0, hi = limit;
+  for (int k = 0; k < 40; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (fits(mid) ? lo : hi) = mid;
+  }
+  return lo;
 }
 
 int Gait::max_concurrent_swings() const {

@@ -52,9 +52,14 @@ def _report(load) -> int:
 
     env = envelope(profile)
     for name, g in env["gaits"].items():
+        lateral = f", sideways <= {g['lateral_speed']:.2f} m/s" if g["lateral_speed"] < g["speed"] else ""
+        timing = f"cycle {g['cycle_time']:.3f} s, duty {g['duty_factor']:.2f}"
+        if "fast" in g:
+            f = g["fast"]
+            timing += (f"; from {f['from_speed']:.2f} to {f['speed']:.2f} m/s to {f['cycle_time']:.3f} s, "
+                       f"duty {f['duty_factor']:.2f}")
         print(f"envelope {name:6s} |v| + |yaw rate| x {env['hip_radius']:.3f} m <= {g['reach']:.2f} m/s, "
-              f"|v| <= {g['speed']:.2f} m/s, |yaw rate| <= {g['yaw_rate']:.2f} rad/s (cycle {g['cycle_time']:.3f} s, "
-              f"duty {g['duty_factor']:.2f})")
+              f"|v| <= {g['speed']:.2f} m/s{lateral}, |yaw rate| <= {g['yaw_rate']:.2f} rad/s ({timing})")
     lo, hi = env["height"]
     print(f"envelope height {lo:.3f} to {hi:.3f} m (nominal {env['nominal_height']:.3f}), roll and pitch offsets "
           f"+-{env['tilt']:.2f} rad, step height {env['step_height'][0]:.3f} m (at most {env['step_height'][1]:.2f})")

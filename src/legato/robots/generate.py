@@ -359,6 +359,7 @@ def generate_profile(urdf: str | Path, srdf: str | Path | None = None, name: str
                       ("max_height_correction", "length"), ("load_time", "time"), ("stand_down_time", "time"),
                       ("foothold_feedback_gain", "time"), ("height_rate", "speed"), ("height_estimate_rate", "speed"),
                       ("velocity_consensus_gate", "speed"), ("max_command_speed", "speed"),
+                      ("max_command_lateral_speed", "speed"), ("torque_limits_speed", "speed"),
                       ("max_command_yaw_rate", "rate_sqrt"), ("yaw_acceleration_limit", "rate"),
                       ("damping_kd", "impedance_d")):
         base = float(loco.get(key, d[key]))
@@ -384,6 +385,11 @@ def generate_profile(urdf: str | Path, srdf: str | Path | None = None, name: str
                    Entry("duty_factor", spec["duty_factor"], f"{REFERENCE_ROBOT}'s")]
         if "max_speed" in spec:
             entries.append(Entry("max_speed", spec["max_speed"] * rs, f"[m/s] {spec['max_speed']:g} x sqrt(s)"))
+        for key, unit in (("fast_speed", "m/s"), ("fast_from_speed", "m/s"), ("fast_cycle_time", "s")):
+            if key in spec:
+                entries.append(Entry(key, spec[key] * rs, f"[{unit}] {spec[key]:g} x sqrt(s)"))
+        if "fast_duty_factor" in spec:
+            entries.append(Entry("fast_duty_factor", spec["fast_duty_factor"], f"{REFERENCE_ROBOT}'s"))
         tables[f"gaits.{gait}"] = entries
     tables["gains"] = gain_entries
     arm_ref = float(sim_ref.get("armature", 0.0))

@@ -74,6 +74,12 @@ GAIT_KEYS = (
     Key("liftoff_phase", "numbers", "", "trot, crawl: Fig. 4", "controller",
         "one lift-off phase in [0, 1) per foot, feet order; required for a gait other than trot and crawl"),
     Key("max_speed", "number", "m/s", "unlimited", "controller", "commands are scaled down to this speed in this gait"),
+    Key("fast_speed", "number", "m/s", "0 (fixed timing)", "controller",
+        "speed-adapted timing: at this speed (|v| + |yaw rate| r_hip) and above, fast_cycle_time and fast_duty_factor"),
+    Key("fast_from_speed", "number", "m/s", 0.0, "controller",
+        "speed-adapted timing: from this speed the timing goes linearly to the fast one"),
+    Key("fast_cycle_time", "number", "s", "-", "controller", "speed-adapted timing: T at fast_speed"),
+    Key("fast_duty_factor", "number", "", "-", "controller", "speed-adapted timing: df at fast_speed"),
 )
 
 GAIN_KEYS = (

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "legato/controller/parameters.hpp"
+#include "legato/gait/gait.hpp"
 
 namespace legato {
 
@@ -19,10 +20,10 @@ class CommandShaper {
  public:
   /// The twist in use follows `target` (H: vx, vy [m/s], yaw rate [rad/s]) within the
   /// acceleration limits, after scaling it down so that a stance foot travels at most
-  /// max_stride during a stance of stance_time [s] (a crawl at a trot's speed otherwise
-  /// overreaches and falls) and to the gait's max_speed [m/s] (0: none); hip_radius [m]
-  /// converts the yaw rate into foot travel.
-  void shape_twist(const Eigen::Vector3d& target, double stance_time, double max_speed, double hip_radius,
+  /// max_stride during a stance of the gait's stance time at that speed (a crawl at a trot's
+  /// speed otherwise overreaches and falls; Gait::reach_speed) and to the gait's max_speed;
+  /// hip_radius [m] converts the yaw rate into foot travel.
+  void shape_twist(const Eigen::Vector3d& target, const Gait& gait, double hip_radius,
                    const LocomotionParameters& p);
   /// Roll, pitch and yaw offsets within orientation_rate, roll and pitch clamped to +-tilt_envelope.
   void shape_orientation(const Eigen::Vector3d& target_rpy, const LocomotionParameters& p);

@@ -143,6 +143,9 @@ class LocomotionController : private LegTransitionHandler {
   int saturated_ticks() const { return saturated_; }  ///< ticks with a torque clipped
   /// Ticks on which the QP's torque limits were released after a push (torque_limits_release_error).
   int released_ticks() const { return released_ticks_; }
+  /// The effort limits are a constraint of the QPs this tick (torque_limits, or
+  /// torque_limits_speed reached, and not released after a push).
+  bool torque_limits_engaged() const { return torque_limits_ && !released_; }
   const LocomotionTimings& timings() const { return timings_; }
   const LocomotionParameters& parameters() const { return params_; }
 
@@ -206,6 +209,7 @@ class LocomotionController : private LegTransitionHandler {
   double velocity_error_ = 0.0;   ///< |odometry - shaped twist| in H while walking [m/s]
   double release_left_ = 0.0;     ///< torque limits released for this long still [s]
   bool released_ = false;
+  bool speed_limited_ = false;    ///< torque_limits_speed reached (the limits engaged)
   std::vector<bool> contact_flags_;
   // Walking pattern generator (Sec. 3).
   GaitScheduler scheduler_;

@@ -60,6 +60,10 @@ struct LocomotionParameters {
   /// command_clamped. Infinity: the reach only.
   double max_command_speed = std::numeric_limits<double>::infinity();
   double max_command_yaw_rate = std::numeric_limits<double>::infinity();  ///< (see max_command_speed)
+  /// [m/s] With it, (vx / max_command_speed)^2 + (vy / max_command_lateral_speed)^2 <= 1 too (the
+  /// twist scaled down, its direction kept): a fast trot forward is not a fast trot sideways or
+  /// diagonally. Infinity: the circle |(vx, vy)| <= max_command_speed only.
+  double max_command_lateral_speed = std::numeric_limits<double>::infinity();
   double max_step_height = 0.5;      ///< commanded step heights are refused beyond this [m]
   /// Height commands are clamped to [min, max] x nominal_height (the run log's command_clamped
   /// says when): the legs' reach above, the trunk's clearance and the knees' torque below.
@@ -94,6 +98,12 @@ struct LocomotionParameters {
   /// (README, Robustness). 0: never released.
   double torque_limits_release_error = 0.0;
   double torque_limits_release_time = 1.0;  ///< [s] how long a release lasts after the last large error
+  /// [m/s] Without torque_limits: the effort limits become a constraint of every level while the
+  /// twist in use is this fast (|v_xy| + |yaw rate| r_hip; off again below 0.9 of it), clipped
+  /// below. A fast trot clipped at the limits falls (HyQ at 1.0 m/s, 56 of 72 settings), with
+  /// the limits in the QP it trots (10 of 72; README, Robustness); at low speed clipping keeps
+  /// more of a push's recovery. Infinity: never. Fixed finite or not when the controller is built.
+  double torque_limits_speed = std::numeric_limits<double>::infinity();
   /// At touch-down, the landing leg's reference inherits the stance legs' horizontal tracking
   /// error (the base's lag, a planar rigid motion fitted to the stance feet), so a support
   /// exchange does not reset it.

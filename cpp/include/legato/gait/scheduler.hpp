@@ -25,9 +25,16 @@ class GaitScheduler {
 
   /// The gait to use from the next cycle boundary on (immediately when stopped).
   void set_gait(const Gait& gait);
-  /// Changes T or df of the current gait now (the clock's phase is kept).
+  /// Changes T or df of the current gait now (the clock's phase is kept); a speed-adapted gait
+  /// adapts from these.
   void set_timing(double cycle_time, double duty_factor);
+  /// The speed [m/s] (|v_xy| + |yaw rate| r_hip) of the twist in use: a speed-adapted gait's
+  /// cycle time and duty factor follow it (Gait::timing_at) from now on. Allocation-free.
+  void set_speed(double speed);
+  /// The gait in use, at the timing of the speed last set.
   const Gait& gait() const { return gait_; }
+  /// The gait in use at its own timing (the profile's, or set_timing()'s).
+  const Gait& nominal_gait() const { return nominal_; }
   bool gait_change_pending() const { return pending_; }
   double phase() const { return phase_; }  ///< in [0, 1)
   int cycles() const { return cycles_; }
@@ -37,7 +44,9 @@ class GaitScheduler {
 
  private:
   int n_;
-  Gait gait_, next_;
+  void apply_speed();
+  Gait gait_, nominal_, next_;
+  double speed_ = 0.0;
   bool pending_ = false, running_ = false;
   double phase_ = 0.0;
   int cycles_ = 0;
