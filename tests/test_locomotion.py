@@ -174,11 +174,22 @@ def test_dropped_robot_stands_up_and_walks(robot):
 
 
 def test_command_beyond_reach_is_scaled_not_fallen_for():
-    """1 m/s asks a stance foot to travel 0.52 m: the twist in use is scaled to max_stride."""
-    log = run("hyq", vx=1.0, duration=8.0)
+    """A crawl at 0.6 m/s asks a stance foot to travel 0.58 m: the twist in use is scaled to
+    max_stride (ANYmal's crawl without its max_speed, the reach alone)."""
+    import dataclasses
+
+    from legato.robots import load_profile
+
+    profile = load_profile("anymal_c")
+    gaits = {k: dict(v) for k, v in profile.gaits.items()}
+    gaits["crawl"].pop("max_speed")
+    profile = dataclasses.replace(profile, gaits=gaits)
+    sim = Simulation(profile, stack="S1")
+    log = sim.run(8.0, CommandSchedule([CommandPoint(t=0.0, gait="crawl", walk=True, vx=0.6)]))
     assert_upright(log)
-    loco = legato.make_locomotion("hyq")
-    v_max = loco.parameters.max_stride / loco.gait.stance_time
+    crawl = next(g for g in sim.ctrl.gaits if g.name == "crawl")
+    v_max = sim.ctrl.parameters.max_stride / crawl.stance_time
+    assert sim.ctrl.twist[0] == pytest.approx(v_max, rel=1e-9)
     assert 0.8 * v_max < log.summary["mean_velocity"]["vx"] < 1.15 * v_max
 
 

@@ -52,9 +52,23 @@ def _twists(robot, stack, n, seed0):
     return out
 
 
+def _envelope_twists(robot, stack, n, seed0):
+    """Random twists anywhere in the robot's own trot envelope (legato.locomotion.envelope): the
+    shaping scales those beyond it onto its boundary."""
+    from legato.locomotion import envelope
+
+    g = envelope(robot)["gaits"]["trot"]
+    rng = np.random.default_rng(seed0 + 500)
+    bounds = {"vx": g["speed"], "vy": g["lateral_speed"], "yaw_rate": g["yaw_rate"]}
+    return [Trial("fast", robot, stack, seed0 + k,
+                  tuple((key, round(float(rng.uniform(-b, b)), 3)) for key, b in bounds.items()) + (("duration", 8.0),))
+            for k in range(n)]
+
+
 #: Each check: (what it runs, the trials for a robot, a stack and quick or full).
 CHECKS = {
     "twists": "random twists inside the trot's envelope, 8 s each",
+    "fast": "the trot at the envelope's top speed forward, 10 s, then random twists anywhere in the robot's envelope, 8 s (ok: no fall, and the mean speed 0.8 of the top)",
     "posture": "roll and pitch offsets +-0.1 rad with the height 5 cm low, while trotting with a twist, 12 s",
     "switches": "trot <-> crawl switches every 3-5 s with random commands inside the crawl's envelope",
     "kick": "lateral velocity kick during a 0.5 m/s trot at 8 gait phases: the largest survived (bisection)",
@@ -72,7 +86,7 @@ CHECKS = {
 
 #: The checks of the quick subset (CI's): the conditions README says both robots stand. The
 #: terrains (blocks, rough ground) are measured by the full battery, not yet promised.
-QUICK_CHECKS = ("twists", "posture", "switches", "kick", "friction", "delay", "payload", "noise", "slope", "downhill")
+QUICK_CHECKS = ("twists", "fast", "posture", "switches", "kick", "friction", "delay", "payload", "noise", "slope", "downhill")
 
 
 def trials(robot: str, stack: str, quick: bool = False, checks=None, seed0: int = 7000) -> list[Trial]:
@@ -87,6 +101,9 @@ def trials(robot: str, stack: str, quick: bool = False, checks=None, seed0: int 
     for c in checks:
         if c == "twists":
             out += _twists(robot, stack, n, seed0)
+        elif c == "fast":
+            out.append(Trial(c, robot, stack, seed0, (("top", True), ("duration", 10.0))))
+            out += _envelope_twists(robot, stack, 1 if quick else 6, seed0)
         elif c == "posture":
             combos = [(r, p, tw) for r in (-0.1, 0.1) for p in (-0.1, 0.1) for tw in ((0.3, 0.0, 0.2), (0.0, 0.2, -0.3))]
             rng = np.random.default_rng(seed0)
@@ -174,6 +191,18 @@ def run_trial(trial: Trial) -> dict:
     if c == "twists":
         cmd = {k: trial.get(k) for k in ("vx", "vy", "yaw_rate")}
         rec["ok"] = not _fell(walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, **cmd)]))
+    elif c == "fast":
+        if trial.get("top"):
+            from legato.locomotion import envelope
+
+            top = envelope(r)["gaits"]["trot"]["speed"]
+            log = walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, vx=top)])
+            rec["margin"] = round(log.summary["mean_velocity"]["vx"], 3)
+            rec["top_speed"] = round(top, 3)
+            rec["ok"] = not _fell(log) and rec["margin"] >= 0.8 * top  # walks at speed (ANYmal: 0.44 of 0.5)
+        else:
+            cmd = {k: trial.get(k) for k in ("vx", "vy", "yaw_rate")}
+            rec["ok"] = not _fell(walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, **cmd)]))
     elif c == "posture":
         h = make_locomotion(r, stack=st, **ov).parameters.nominal_height - 0.05
         cmd = {k: trial.get(k) for k in ("roll", "pitch", "vx", "vy", "yaw_rate")}
@@ -295,6 +324,13 @@ def _describe(recs) -> str:
         worst = min(m)
         return (f"worst phase {worst:.2f} m/s (phases: {', '.join(f'{x:.2f}' for x in m)})" if recs[0]["params"].get("bisect")
                 else f"{sum(r['ok'] for r in recs)} of {len(recs)} survive 0.5 m/s")
+    if c == "fast":
+        top = [r for r in recs if "margin" in r]
+        rest = [r for r in recs if "margin" not in r]
+        out = [f"{t['margin']:.2f} m/s at {t['top_speed']:.2f} commanded ({'ok' if t['ok'] else 'FELL or slow'})" for t in top]
+        if rest:
+            out.append(f"twists: {sum(not r['ok'] for r in rest)} of {len(rest)} fall")
+        return "; ".join(out)
     if c == "delay":
         return f"walks at {recs[0]['margin']} ms" + (" (none)" if recs[0]["margin"] == 0 else "")
     if c == "friction":
