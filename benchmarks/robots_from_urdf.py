@@ -1,6 +1,7 @@
 """Every quadruped of example-robot-data, from its URDF alone: `legato robot init` (no edit),
 then `legato run` from lying down, 10 s of trot and crawl on both stacks, at speeds proportional to
-size (ANYmal C's 0.5 and 0.15 m/s x sqrt(leg length ratio), Froude). Prints one line per run
+size (ANYmal C's 0.5 and 0.15 m/s x sqrt(leg length ratio), Froude), and the trot at the top of
+the generated envelope ("top": ANYmal C's 0.7 m/s x sqrt(s), the speed-adapted cycle). Prints one line per run
 (MuJoCo's ground truth) and the count of falls; the README's "Any quadruped" table.
 
     python benchmarks/robots_from_urdf.py [ROBOTS|all] [--workers 2] [--out DIR] [--no-srdf]
@@ -50,18 +51,19 @@ def _ref():
 
 
 def run(job) -> str:
-    name, stack, gait, s, out = job
-    v = (0.5 if gait == "trot" else 0.15) * s ** 0.5
-    log = out / f"{name}_{stack}_{gait}.npz"
+    name, stack, kind, s, out = job
+    v = {"trot": 0.5, "crawl": 0.15, "top": 0.7}[kind] * s ** 0.5
+    gait = "crawl" if kind == "crawl" else "trot"
+    log = out / f"{name}_{stack}_{kind}.npz"
     cmd = ["legato", "run", "--robot", str(out / f"{name}.toml"), "--stack", stack, "--gait", gait,
            "--vx", f"{v:.3f}", "--duration", "10", "--log", str(log), "--quiet"]
     r = subprocess.run(cmd, capture_output=True, text=True)
     try:
         sm = json.loads(log.with_suffix(".json").read_text())
     except OSError:
-        return f"{name:19s} {stack} {gait:5s} vx {v:.2f}: no summary (exit {r.returncode}) {r.stderr[-200:]}"
+        return f"{name:19s} {stack} {kind:5s} vx {v:.2f}: no summary (exit {r.returncode}) {r.stderr[-200:]}"
     bad = sm["fell"] or sm.get("failed") or sm.get("safe_mode") or not sm["stood_up"]
-    return (f"{name:19s} {stack} {gait:5s} vx cmd {v:.2f} measured {sm['mean_velocity']['vx']:+.3f} m/s  "
+    return (f"{name:19s} {stack} {kind:5s} vx cmd {v:.2f} measured {sm['mean_velocity']['vx']:+.3f} m/s  "
             f"{'FELL' if bad else 'ok'}  stood_up {sm['stood_up']}  safe_mode {sm.get('safe_mode')}  "
             f"late touch-downs {sm['late_touchdowns']}/{sm['touchdowns']}")
 
@@ -77,7 +79,7 @@ def main() -> int:
     out = Path(args.out or tempfile.mkdtemp(prefix="legato-robots-"))
     out.mkdir(parents=True, exist_ok=True)
     scale = {n: init(n, out, not args.no_srdf) for n in names}
-    jobs = [(n, st, g, scale[n], out) for n, st, g in itertools.product(names, ["S1", "S3"], ["trot", "crawl"])]
+    jobs = [(n, st, g, scale[n], out) for n, st, g in itertools.product(names, ["S1", "S3"], ["trot", "crawl", "top"])]
     falls = 0
     with ProcessPoolExecutor(args.workers) as ex:
         for line in ex.map(run, jobs):

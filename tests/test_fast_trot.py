@@ -75,23 +75,27 @@ def test_the_scheduler_adapts_from_its_nominal_timing():
     assert (s.gait.cycle_time, s.gait.duty_factor) == (1.0, 0.7)
 
 
+@pytest.mark.parametrize("robot, top", [("hyq", 1.0), ("anymal_c", 0.7)])
 @pytest.mark.parametrize("stack", ["S1", "S3"])
-def test_hyq_trots_at_1_m_s_by_default(stack):
-    """The profile's defaults: at 1.0 m/s the cycle is the fast one and the limits are in the QP;
-    the trot tracks the command (the mean over the run after the ramp)."""
-    sim = Simulation("hyq", stack=stack, seed=3)
+def test_the_trot_reaches_the_envelopes_top_speed_by_default(robot, top, stack):
+    """The profiles' defaults: at the top speed the cycle is the fast one and the limits are in
+    the QP; the trot tracks the command (the mean over the run, the ramp included); at 0.3 m/s
+    the torques are clipped and the cycle is the profile's."""
+    sim = Simulation(robot, stack=stack, seed=3)
     ctrl = sim.ctrl
-    assert legato.locomotion.envelope("hyq")["gaits"]["trot"]["speed"] == pytest.approx(1.0)
-    log = sim.run(10.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=1.0)]))
+    trot = next(g for g in ctrl.gaits if g.name == "trot")
+    assert legato.locomotion.envelope(robot)["gaits"]["trot"]["speed"] == pytest.approx(top)
+    log = sim.run(10.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=2.0)]))
     s = log.summary
     assert not s["fell"] and s["safe_mode"] is None
-    assert s["mean_velocity"]["vx"] == pytest.approx(1.0, abs=0.08)
+    assert ctrl.twist[0] == pytest.approx(top, rel=1e-9)  # scaled onto the envelope
+    assert s["mean_velocity"]["vx"] == pytest.approx(top, rel=0.15)
     assert ctrl.torque_limits_engaged
-    assert (ctrl.gait.cycle_time, ctrl.gait.duty_factor) == pytest.approx((0.42, 0.5))
-    slow = Simulation("hyq", stack=stack, seed=3)
+    assert (ctrl.gait.cycle_time, ctrl.gait.duty_factor) == pytest.approx((trot.fast_cycle_time, trot.fast_duty_factor))
+    slow = Simulation(robot, stack=stack, seed=3)
     slow.run(3.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)]))
     assert not slow.ctrl.torque_limits_engaged  # clipped, as before, at low speed
-    assert (slow.ctrl.gait.cycle_time, slow.ctrl.gait.duty_factor) == (0.8, 0.65)
+    assert (slow.ctrl.gait.cycle_time, slow.ctrl.gait.duty_factor) == (trot.cycle_time, trot.duty_factor)
 
 
 def test_the_lateral_speed_bounds_an_ellipse():

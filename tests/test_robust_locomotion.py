@@ -208,7 +208,11 @@ def test_commands_outside_the_envelope_are_clamped_and_flagged():
     warnings.simplefilter("ignore", ProfileWarning)
     sim = Simulation("go1", stack="S1")
     p = sim.ctrl.parameters
-    v_max = min(p.max_stride / sim.ctrl.gaits[0].stance_time, p.max_command_speed)  # the trot's
+    trot = sim.ctrl.gaits[0]
+    # The trot's top: the reach at the fast timing, the gait's max_speed, max_command_speed.
+    fast_stance = trot.fast_cycle_time * trot.fast_duty_factor
+    v_max = min(p.max_stride / fast_stance, trot.max_speed, p.max_command_speed)
+    assert v_max == pytest.approx(legato.locomotion.envelope("go1")["gaits"]["trot"]["speed"])
     log = sim.run(5.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=3.0, height=1.0,
                                                       roll=0.3)]), walk_start=3.0)
     s = log.summary
@@ -217,6 +221,7 @@ def test_commands_outside_the_envelope_are_clamped_and_flagged():
     assert s["command_clamped_ticks"] == {"twist": walking.sum(), "height": walking.sum(), "tilt": walking.sum()}
     roll_ref = log.arrays["controller"][:, log.columns["controller"].index("roll_reference")]
     assert np.abs(roll_ref).max() <= p.tilt_envelope + 1e-9
+    assert sim.ctrl.twist[0] == pytest.approx(v_max, rel=1e-9)
     assert s["mean_velocity"]["vx"] == pytest.approx(v_max, rel=0.15)
     h_ref = log.arrays["controller"][:, log.columns["controller"].index("height_reference")]
     assert h_ref.max() <= p.max_height_fraction * p.nominal_height + 1e-9

@@ -100,8 +100,8 @@ struct LocomotionParameters {
   double torque_limits_release_time = 1.0;  ///< [s] how long a release lasts after the last large error
   /// [m/s] Without torque_limits: the effort limits become a constraint of every level while the
   /// twist in use is this fast (|v_xy| + |yaw rate| r_hip; off again below 0.9 of it), clipped
-  /// below. A fast trot clipped at the limits falls (HyQ at 1.0 m/s, 56 of 72 settings), with
-  /// the limits in the QP it trots (10 of 72; README, Robustness); at low speed clipping keeps
+  /// below. A fast trot clipped at the limits falls (HyQ at 1.0 m/s: 28 of 36 settings fell; with
+  /// the limits in the QP 5 of 36; README, Robustness); at low speed clipping keeps
   /// more of a push's recovery. Infinity: never. Fixed finite or not when the controller is built.
   double torque_limits_speed = std::numeric_limits<double>::infinity();
   /// At touch-down, the landing leg's reference inherits the stance legs' horizontal tracking
