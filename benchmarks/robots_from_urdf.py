@@ -1,7 +1,7 @@
 """Every quadruped of example-robot-data, from its URDF alone: `legato robot init` (no edit),
 then `legato run` from lying down, 10 s of trot and crawl on both stacks, at speeds proportional to
 size (ANYmal C's 0.5 and 0.15 m/s x sqrt(leg length ratio), Froude), and the trot at the top of
-the generated envelope ("top": ANYmal C's 0.7 m/s x sqrt(s), the speed-adapted cycle). Prints one line per run
+the generated envelope ("top": ANYmal C's 0.8 m/s x sqrt(s), the speed-adapted cycle). Prints one line per run
 (MuJoCo's ground truth) and the count of falls; the README's "Any quadruped" table.
 
     python benchmarks/robots_from_urdf.py [ROBOTS|all] [--workers 2] [--out DIR] [--no-srdf]
@@ -52,7 +52,7 @@ def _ref():
 
 def run(job) -> str:
     name, stack, kind, s, out = job
-    v = {"trot": 0.5, "crawl": 0.15, "top": 0.7}[kind] * s ** 0.5
+    v = {"trot": 0.5, "crawl": 0.15, "top": 0.8}[kind] * s ** 0.5
     gait = "crawl" if kind == "crawl" else "trot"
     log = out / f"{name}_{stack}_{kind}.npz"
     cmd = ["legato", "run", "--robot", str(out / f"{name}.toml"), "--stack", stack, "--gait", gait,

@@ -75,7 +75,7 @@ def test_the_scheduler_adapts_from_its_nominal_timing():
     assert (s.gait.cycle_time, s.gait.duty_factor) == (1.0, 0.7)
 
 
-@pytest.mark.parametrize("robot, top", [("hyq", 1.0), ("anymal_c", 0.7)])
+@pytest.mark.parametrize("robot, top", [("hyq", 1.0), ("anymal_c", 0.8)])
 @pytest.mark.parametrize("stack", ["S1", "S3"])
 def test_the_trot_reaches_the_envelopes_top_speed_by_default(robot, top, stack):
     """The profiles' defaults: at the top speed the cycle is the fast one and the limits are in
