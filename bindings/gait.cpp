@@ -27,7 +27,8 @@ void bind_gait(nb::module_& m) {
              return std::make_pair(T, df);
            }, "speed"_a, "(cycle_time [s], duty_factor) at speed [m/s] (|v_xy| + |yaw rate| r_hip).")
       .def("reach_speed", &Gait::reach_speed, "max_stride"_a, "limit"_a = 1e3,
-           "The fastest speed [m/s] at which a stance foot travels at most max_stride [m] in one stance.")
+           "The speed [m/s] the legs' reach lets through for a command of `limit`: the limit where a stance "
+           "foot travels at most max_stride [m] in one stance at that speed's timing, else a boundary below it.")
       .def_prop_ro("swing_time", &Gait::swing_time)
       .def_prop_ro("stance_time", &Gait::stance_time)
       .def_prop_ro("swing_frequency", &Gait::swing_frequency)

@@ -912,7 +912,7 @@ class Gait:
 
     def reach_speed(self, max_stride: float, limit: float = 1000.0) -> float:
         """
-        The fastest speed [m/s] at which a stance foot travels at most max_stride [m] in one stance.
+        The speed [m/s] the legs' reach lets through for a command of `limit`: the limit where a stance foot travels at most max_stride [m] in one stance at that speed's timing, else a boundary below it.
         """
 
     @property

@@ -11,7 +11,7 @@ void CommandShaper::shape_twist(const Eigen::Vector3d& command, const Gait& gait
                                 const LocomotionParameters& p) {
   Eigen::Vector3d target = command;
   // The legs' reach: a stance foot travels |v| T_stance relative to the base; and the gait's cap.
-  const double v = target.head<2>().norm() + std::abs(target.z()) * hip_radius;
+  const double v = twist_speed(target, hip_radius);
   const double v_max = gait.reach_speed(p.max_stride, v);
   twist_clamped_ = 0;
   if (v > v_max) {

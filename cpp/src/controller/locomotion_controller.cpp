@@ -301,7 +301,8 @@ void LocomotionController::locomote() {
   const bool walking = mode_ == LocomotionMode::Walking;
   shaper_.shape_twist(walking && walk_requested_ ? command_.twist : Eigen::Vector3d::Zero(),
                       scheduler_.nominal_gait(), hip_radius_, params_);
-  scheduler_.set_speed(shaper_.twist().head<2>().norm() + std::abs(shaper_.twist().z()) * hip_radius_);
+  twist_speed_ = twist_speed(shaper_.twist(), hip_radius_);
+  scheduler_.set_speed(twist_speed_);
   if (walking) {
     step_gait();
     plan_swings();
@@ -431,10 +432,9 @@ void LocomotionController::apply_torques() {
         release_left_ = std::max(0.0, release_left_ - params_.dt);
       }
     }
-    const double speed = shaper_.twist().head<2>().norm() + std::abs(shaper_.twist().z()) * hip_radius_;
-    if (walking && speed >= params_.torque_limits_speed) {
+    if (walking && twist_speed_ >= params_.torque_limits_speed) {
       speed_limited_ = true;
-    } else if (!walking || speed < 0.9 * params_.torque_limits_speed) {
+    } else if (!walking || twist_speed_ < 0.9 * params_.torque_limits_speed) {
       speed_limited_ = false;
     }
     const bool pushed = walking && release_left_ > 0.0;

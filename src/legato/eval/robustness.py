@@ -188,21 +188,17 @@ def run_trial(trial: Trial) -> dict:
         rec["overrides"] = ov
     walk = functools.partial(_walk, overrides=ov)  # every controller of the trial with the overrides
     t0 = time.perf_counter()
-    if c == "twists":
+    if c == "fast" and trial.get("top"):
+        from legato.locomotion import envelope
+
+        top = envelope(r)["gaits"]["trot"]["speed"]
+        log = walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, vx=top)])
+        rec["margin"] = round(log.summary["mean_velocity"]["vx"], 3)
+        rec["top_speed"] = round(top, 3)
+        rec["ok"] = not _fell(log) and rec["margin"] >= 0.8 * top  # walks at speed (a generated ANYmal C: 0.70 of 0.80)
+    elif c in ("twists", "fast"):
         cmd = {k: trial.get(k) for k in ("vx", "vy", "yaw_rate")}
         rec["ok"] = not _fell(walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, **cmd)]))
-    elif c == "fast":
-        if trial.get("top"):
-            from legato.locomotion import envelope
-
-            top = envelope(r)["gaits"]["trot"]["speed"]
-            log = walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, vx=top)])
-            rec["margin"] = round(log.summary["mean_velocity"]["vx"], 3)
-            rec["top_speed"] = round(top, 3)
-            rec["ok"] = not _fell(log) and rec["margin"] >= 0.8 * top  # walks at speed (ANYmal: 0.44 of 0.5)
-        else:
-            cmd = {k: trial.get(k) for k in ("vx", "vy", "yaw_rate")}
-            rec["ok"] = not _fell(walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, **cmd)]))
     elif c == "posture":
         h = make_locomotion(r, stack=st, **ov).parameters.nominal_height - 0.05
         cmd = {k: trial.get(k) for k in ("roll", "pitch", "vx", "vy", "yaw_rate")}

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 
 #include "legato/controller/parameters.hpp"
 #include "legato/gait/gait.hpp"
@@ -15,6 +16,13 @@ enum CommandClamp : unsigned {
   kHeightClamped = 2u,  ///< the height command was outside [min, max]_height_fraction x nominal
   kTiltClamped = 4u,    ///< a roll or pitch offset beyond tilt_envelope
 };
+
+/// |v_xy| + |yaw rate| x hip_radius [m/s]: how fast the fastest hip's stance foot travels
+/// relative to the base under a twist (H: vx, vy, yaw rate); the reach, the gaits' max_speed,
+/// the speed-adapted timing and torque_limits_speed all measure speed so.
+inline double twist_speed(const Eigen::Vector3d& twist, double hip_radius) {
+  return twist.head<2>().norm() + std::abs(twist.z()) * hip_radius;
+}
 
 class CommandShaper {
  public:

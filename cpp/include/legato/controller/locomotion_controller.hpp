@@ -210,6 +210,7 @@ class LocomotionController : private LegTransitionHandler {
   double release_left_ = 0.0;     ///< torque limits released for this long still [s]
   bool released_ = false;
   bool speed_limited_ = false;    ///< torque_limits_speed reached (the limits engaged)
+  double twist_speed_ = 0.0;      ///< twist_speed() of the shaped twist, set by locomote() [m/s]
   std::vector<bool> contact_flags_;
   // Walking pattern generator (Sec. 3).
   GaitScheduler scheduler_;
