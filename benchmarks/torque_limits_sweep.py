@@ -1,12 +1,19 @@
 """Clipped torques against the torque limits in the QP, on many samples: lateral kicks at 16 gait
-phases, 3 ms of actuation delay under 6 noise seeds, the 8 posture commands of the envelope.
+phases, 3 ms of actuation delay under 6 noise seeds, payloads of +50 and +75 % of the mass under 3
+noise seeds (trot 0.3 m/s, 20 s), forward trots at 0.45 to 0.75 of the envelope's top speed (7 speeds,
+3 noise seeds, 10 s), the 8 posture commands of the envelope.
 
-    python benchmarks/torque_limits_sweep.py [--variants clip limits limits:1.3 release:0.3] [--workers 2]
+    python benchmarks/torque_limits_sweep.py [--variants default clip limits limits:1.3 release:0.3 saturation:0.2]
+        [--checks kick delay payload speed posture] [--robots hyq anymal_c] [--workers 2]
 
-Variants: `clip`, the default (the QP unbounded, its torques clipped to the URDF's efforts);
+Variants: `default`, the shipped profile; `clip`, without its saturation trigger and release (the QP
+unbounded below torque_limits_speed, its torques clipped to the URDF's efforts);
 `limits[:s]`, the limits in every QP at s times the efforts (`torque_limits = true`; s > 1
 leaves the simulated actuators, which saturate at the efforts, to clip the rest); `release:e`,
-the limits in the QP, released after a push (`torque_limits_release_error = e` m/s). Prints, per
+the limits in the QP, released after a push (`torque_limits_release_error = e` m/s);
+`saturation:f[:h]`, the limits engaged while the output saturates on more than a fraction f of the
+ticks (`torque_limits_saturation = f`, held h s, 2 by default, after it falls to f/2); joined by `+`,
+`saturation:f[:h]+release:e` is both. Prints, per
 check, robot, stack and variant, how many runs fell.
 """
 from __future__ import annotations
@@ -22,12 +29,28 @@ def controller(robot: str, stack: str, variant: str):
     import legato.locomotion as loco
 
     kind, _, value = variant.partition(":")
-    if kind == "clip":
+    if kind == "default":
         return loco.make_locomotion(robot, stack=stack)
-    if kind == "release":
-        return loco.make_locomotion(robot, stack=stack, torque_limits=True, torque_limits_release_error=float(value))
+    off = {"torque_limits_saturation": 0.0, "torque_limits_release_error": 0.0}  # the profile's, undone
+    if kind == "clip":
+        return loco.make_locomotion(robot, stack=stack, **off)
+    if kind in ("saturation", "release"):
+        kwargs = dict(off)
+        for part in variant.split("+"):  # e.g. saturation:0.2:2+release:0.5
+            kind, _, value = part.partition(":")
+            if kind == "saturation":
+                frac, _, hold = value.partition(":")
+                kwargs.update(torque_limits_saturation=float(frac), torque_limits_saturation_hold=float(hold or 2.0))
+            elif kind == "release":
+                kwargs.update(torque_limits_release_error=float(value))
+                if "saturation" not in variant:
+                    kwargs["torque_limits"] = True
+            else:
+                raise SystemExit(f"unknown part {part!r} of {variant!r}: saturation or release")
+        return loco.make_locomotion(robot, stack=stack, **kwargs)
     if kind != "limits":
-        raise SystemExit(f"unknown variant {variant!r}: clip, limits[:scale] or release:error")
+        raise SystemExit(f"unknown variant {variant!r}: default, clip, limits[:scale], release:error or "
+                         "saturation:fraction[:hold]")
     scale = float(value or 1.0)
     real = loco.load_robot
 
@@ -38,7 +61,7 @@ def controller(robot: str, stack: str, variant: str):
 
     loco.load_robot = scaled  # the controller's model only; the plant keeps the URDF's efforts
     try:
-        return loco.make_locomotion(robot, stack=stack, torque_limits=True)
+        return loco.make_locomotion(robot, stack=stack, torque_limits=True, **off)
     finally:
         loco.load_robot = real
 
@@ -59,6 +82,15 @@ def run(job) -> tuple:
         sim = Simulation(robot, ctrl, seed=seed, noise=SensorNoise.realistic(ctrl.model),
                          plant=PlantOptions(actuation_delay=ms / 1000.0))
         log = sim.run(10.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.5)]))
+    elif kind == "speed":
+        vx, seed = x
+        sim = Simulation(robot, ctrl, seed=seed, noise=SensorNoise.realistic(ctrl.model))
+        log = sim.run(10.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=vx)]))
+    elif kind == "payload":
+        fraction, seed = x
+        sim = Simulation(robot, ctrl, seed=seed, noise=SensorNoise.realistic(ctrl.model),
+                         plant=PlantOptions(payload_kg=fraction * ctrl.model.total_mass))
+        log = sim.run(20.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)]))
     else:
         roll, pitch, (vx, vy, wz) = x
         h = ctrl.parameters.nominal_height - 0.05
@@ -70,21 +102,32 @@ def run(job) -> tuple:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--variants", nargs="+", default=["clip", "limits", "limits:1.3"])
+    ap.add_argument("--variants", nargs="+", default=["default", "clip", "limits"])
+    ap.add_argument("--checks", nargs="+", default=["kick", "delay", "payload", "speed", "posture"])
+    ap.add_argument("--robots", nargs="+", default=["hyq", "anymal_c"])
     ap.add_argument("--workers", type=int, default=2)
     args = ap.parse_args()
     jobs = []
     for variant in args.variants:
         for robot, kicks in (("hyq", (0.8, 1.0)), ("anymal_c", (0.6, 0.8))):
+            if robot not in args.robots:
+                continue
             for stack in ("S1", "S3"):
                 jobs += [("kick", robot, stack, variant, (dv, k / 16)) for dv in kicks for k in range(16)]
                 jobs += [("delay", robot, stack, variant, (3, seed)) for seed in range(6)]
+                jobs += [("payload", robot, stack, variant, (f, seed)) for f in (0.5, 0.75) for seed in range(3)]
+                top = {"hyq": 1.0, "anymal_c": 0.8}[robot]
+                jobs += [("speed", robot, stack, variant, (round(top * k / 20, 3), seed)) for k in range(9, 16)
+                         for seed in range(3)]
                 jobs += [("posture", robot, stack, variant, (r, p, tw)) for r in (-0.1, 0.1) for p in (-0.1, 0.1)
                          for tw in ((0.3, 0.0, 0.2), (0.0, 0.2, -0.3))]
+    jobs = [j for j in jobs if j[0] in args.checks]
     falls, total = collections.Counter(), collections.Counter()
     with ProcessPoolExecutor(args.workers) as ex:
         for kind, robot, stack, variant, x, fell in ex.map(run, jobs, chunksize=4):
-            key = (f"kick {x[0]} m/s" if kind == "kick" else "delay 3 ms" if kind == "delay" else kind, robot, stack)
+            key = (f"kick {x[0]} m/s" if kind == "kick" else "delay 3 ms" if kind == "delay"
+                   else f"payload +{x[0]:.0%}" if kind == "payload"
+                   else "trot at 0.45-0.75 x top speed" if kind == "speed" else kind, robot, stack)
             total[key, variant] += 1
             falls[key, variant] += fell
     print("| check | robot | stack | " + " | ".join(args.variants) + " |")

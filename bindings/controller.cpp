@@ -87,6 +87,9 @@ void bind_controller(nb::module_& m) {
       .def_rw("torque_limits_release_error", &P::torque_limits_release_error)
       .def_rw("torque_limits_release_time", &P::torque_limits_release_time)
       .def_rw("torque_limits_speed", &P::torque_limits_speed)
+      .def_rw("torque_limits_saturation", &P::torque_limits_saturation)
+      .def_rw("torque_limits_saturation_time", &P::torque_limits_saturation_time)
+      .def_rw("torque_limits_saturation_hold", &P::torque_limits_saturation_hold)
       .def_rw("max_command_lateral_speed", &P::max_command_lateral_speed)
       .def_rw("foothold_feedback_max", &P::foothold_feedback_max)
       .def_rw("foothold_feedback_time", &P::foothold_feedback_time)
@@ -200,7 +203,7 @@ void bind_controller(nb::module_& m) {
              c.set_parameters(with_changes(p ? *p : c.parameters(), changes));
            }, "parameters"_a = nb::none(), "changes"_a,
            "New parameters (a LocomotionParameters, or keyword changes to the current ones), checked; "
-           "dt, nominal_posture, rest_posture, torque_limits, torque_limits_speed's finiteness and center_footholds_on_com are fixed.")
+           "dt, nominal_posture, rest_posture, torque_limits, torque_limits_speed's finiteness, whether torque_limits_saturation is 0, and center_footholds_on_com are fixed.")
       .def_prop_ro("mode", &C::mode)
       .def_prop_ro("stack", [](const C& c) { return std::string(to_string(c.stack_kind())); })
       .def_prop_ro("walk_requested", &C::walk_requested)
@@ -227,6 +230,8 @@ void bind_controller(nb::module_& m) {
       .def_prop_ro("estimated_velocity", &C::estimated_velocity, nb::rv_policy::copy)
       .def_prop_ro("released_ticks", &C::released_ticks)
       .def_prop_ro("torque_limits_engaged", &C::torque_limits_engaged)
+      .def_prop_ro("saturation", &C::saturation,
+                   "Low-pass fraction of the ticks with an output torque at its effort limit (torque_limits_saturation).")
       .def_prop_ro("torques", &C::torques, nb::rv_policy::reference_internal)
       .def_prop_ro("late_touchdowns", &C::late_touchdowns)
       .def_prop_ro("touchdowns", &C::touchdowns)

@@ -273,7 +273,7 @@ def test_torque_limits_are_released_after_a_push_and_only_then():
     assert counts[False] == 0
     assert 500 <= counts[True] <= 4000, counts  # released after the push, for at least release_time
     assert before_end[True] == counts[True]  # and the limits are back once the push is caught
-    off = make_locomotion("hyq", torque_limits=True)  # release_error 0: never
+    off = make_locomotion("hyq", torque_limits=True, torque_limits_release_error=0.0)  # 0: never (the profile's is 1.0)
     Simulation("hyq", off).run(5.0, trot, disturbances=[Disturbance(t=2.0, velocity=(0.0, 0.9, 0.0))])
     assert off.released_ticks == 0
     with pytest.raises(errors.InvalidParameterError, match="torque_limits_release_error"):

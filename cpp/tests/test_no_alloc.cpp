@@ -182,17 +182,22 @@ int run(const char* urdf, bool use_s3) {
 /// measured state follows the references with noise, the measured torques are the last output,
 /// so swings end by the touch-down timeout as well as by contact (and a leg may stay at its
 /// torque limit, which the saturation check would trip on: it is off here).
-/// With `release`: the torque limits in the QPs, released after a large velocity error (the
-/// synthetic plant's odometry errs often, so the limits toggle on many ticks).
-int run_locomotion(const char* urdf, const char* stack, bool release = false) {
+/// With `release` 1: the torque limits in the QPs, released after a large velocity error (the
+/// synthetic plant's odometry errs often, so the limits toggle on many ticks). With 2: the limits
+/// engaged by saturation (from the stand-up, held 50 ms) and released after pushes.
+int run_locomotion(const char* urdf, const char* stack, int release = 0) {
   using namespace legato;
   auto model = examples::load_hyq(urdf);
   LocomotionParameters p;
   p.nominal_posture = examples::hyq_nominal_posture(*model);
   if (release) {
-    p.torque_limits = true;
+    p.torque_limits = release == 1;
     p.torque_limits_release_error = 0.1;
     p.torque_limits_release_time = 0.05;
+  }
+  if (release == 2) {
+    p.torque_limits_saturation = 0.3;
+    p.torque_limits_saturation_hold = 0.05;
   }
   p.stand_up_time = 0.3;
   p.stand_down_time = 0.3;
@@ -231,28 +236,33 @@ int run_locomotion(const char* urdf, const char* stack, bool release = false) {
   loco.stand_up();
   for (int i = 0; i < 20; ++i) tick(i);
   arm(true);
-  int walking = 0, swings = 0;
+  int walking = 0, swings = 0, engaged = 0, active = 0;
   int replaced = 0;
   SafetyReason tripped = SafetyReason::None;
   LocomotionMode at_5999 = LocomotionMode::Idle;
   for (int i = 20; i < 7200; ++i) {
     tick(i);
     walking += loco.mode() == LocomotionMode::Walking ? 1 : 0;
+    const bool up = loco.mode() == LocomotionMode::Walking || loco.mode() == LocomotionMode::Standing;
+    engaged += up && loco.torque_limits_engaged() ? 1 : 0;
+    active += up ? 1 : 0;
     for (int f = 0; f < 4; ++f) swings += loco.leg_phase(f) == LegPhase::Swing ? 1 : 0;
     replaced += loco.sensors_replaced();
     if (tripped == SafetyReason::None) tripped = loco.safety_reason();
     if (i == 5999) at_5999 = loco.mode();
   }
   arm(false);
-  const bool toggled = !release || (loco.released_ticks() > 0 && loco.released_ticks() < walking);
+  const bool toggled = !release || (loco.released_ticks() > 0 && loco.released_ticks() < walking &&
+                                    engaged > 0 && engaged < active);
   const bool ok = toggled && g_allocations == 0 && g_solver_allocations == 0 && walking > 3000 && swings > 1000 &&
                   at_5999 == LocomotionMode::Down && loco.gait().name == "crawl" && replaced >= 100 &&
                   tripped == SafetyReason::SensorFault && loco.mode() == LocomotionMode::Passive &&
                   loco.torques().allFinite();
-  std::printf("locomotion %s%s: %d walking ticks (%d with the torque limits released), %d leg-swing ticks, "
+  std::printf("locomotion %s%s: %d walking ticks (%d with the torque limits released, %d engaged), %d leg-swing ticks, "
               "%d touch-downs (%d by timeout), mode before the faults %s, %d readings replaced, trip %s, final "
               "mode %s, gait %s; heap allocations: %ld\n",
-              stack, release ? " (torque limits, released after pushes)" : "", walking, loco.released_ticks(), swings, loco.touchdowns(), loco.late_touchdowns(), to_string(at_5999), replaced,
+              stack, release == 1 ? " (torque limits, released after pushes)" : release == 2 ? " (torque limits by saturation, released after pushes)" : "",
+              walking, loco.released_ticks(), engaged, swings, loco.touchdowns(), loco.late_touchdowns(), to_string(at_5999), replaced,
               to_string(tripped), to_string(loco.mode()), loco.gait().name.c_str(),
               static_cast<long>(g_allocations + g_solver_allocations));
   return ok ? 0 : 1;
@@ -277,7 +287,10 @@ int main(int argc, char** argv) {
       rc |= run_locomotion(argv[1], stack);
       g_allocations = 0;
       g_solver_allocations = 0;
-      rc |= run_locomotion(argv[1], stack, true);
+      rc |= run_locomotion(argv[1], stack, 1);
+      g_allocations = 0;
+      g_solver_allocations = 0;
+      rc |= run_locomotion(argv[1], stack, 2);
     }
   }
   std::printf(rc == 0 ? "no_alloc: PASS\n" : "no_alloc: FAIL\n");

@@ -1317,6 +1317,24 @@ class LocomotionParameters:
     def torque_limits_speed(self, arg: float, /) -> None: ...
 
     @property
+    def torque_limits_saturation(self) -> float: ...
+
+    @torque_limits_saturation.setter
+    def torque_limits_saturation(self, arg: float, /) -> None: ...
+
+    @property
+    def torque_limits_saturation_time(self) -> float: ...
+
+    @torque_limits_saturation_time.setter
+    def torque_limits_saturation_time(self, arg: float, /) -> None: ...
+
+    @property
+    def torque_limits_saturation_hold(self) -> float: ...
+
+    @torque_limits_saturation_hold.setter
+    def torque_limits_saturation_hold(self, arg: float, /) -> None: ...
+
+    @property
     def max_command_lateral_speed(self) -> float: ...
 
     @max_command_lateral_speed.setter
@@ -1684,7 +1702,7 @@ class LocomotionController:
 
     def set_parameters(self, parameters: LocomotionParameters | None = None, **changes) -> None:
         """
-        New parameters (a LocomotionParameters, or keyword changes to the current ones), checked; dt, nominal_posture, rest_posture, torque_limits, torque_limits_speed's finiteness and center_footholds_on_com are fixed.
+        New parameters (a LocomotionParameters, or keyword changes to the current ones), checked; dt, nominal_posture, rest_posture, torque_limits, torque_limits_speed's finiteness, whether torque_limits_saturation is 0, and center_footholds_on_com are fixed.
         """
 
     @property
@@ -1759,6 +1777,12 @@ class LocomotionController:
 
     @property
     def torque_limits_engaged(self) -> bool: ...
+
+    @property
+    def saturation(self) -> float:
+        """
+        Low-pass fraction of the ticks with an output torque at its effort limit (torque_limits_saturation).
+        """
 
     @property
     def torques(self) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]: ...

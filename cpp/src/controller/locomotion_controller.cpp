@@ -89,7 +89,7 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
   }
   apply_task_parameters();
   Stack s = tasks_.stack(stack_kind_, s1_weights);
-  if (params_.torque_limits || std::isfinite(params_.torque_limits_speed)) {
+  if (params_.torque_limits || std::isfinite(params_.torque_limits_speed) || params_.torque_limits_saturation > 0.0) {
     torque_limits_ = std::make_shared<TorqueLimitsConstraint>(*model_);
     if (!params_.torque_limits) torque_limits_->set_scale(10.0);  // engaged by speed only
     released_ = !params_.torque_limits;
@@ -122,6 +122,8 @@ void LocomotionController::set_parameters(const LocomotionParameters& params) {
   fixed(p.torque_limits == params_.torque_limits, "torque_limits");
   fixed(std::isfinite(p.torque_limits_speed) == std::isfinite(params_.torque_limits_speed),
         "torque_limits_speed (finite or infinite)");
+  fixed((p.torque_limits_saturation > 0.0) == (params_.torque_limits_saturation > 0.0),
+        "torque_limits_saturation (zero or not)");
   fixed(p.center_footholds_on_com == params_.center_footholds_on_com, "center_footholds_on_com");
   params_ = p;
   apply_task_parameters();
@@ -138,7 +140,16 @@ void LocomotionController::enter(LocomotionMode mode) {
   mode_ = mode;
   mode_time_ = 0.0;
   if (mode == LocomotionMode::StandingUp || mode == LocomotionMode::StandingDown) capture_start_ = true;
-  if (mode == LocomotionMode::StandingUp) velocity_estimator_.reset();
+  if (mode == LocomotionMode::StandingUp) {
+    velocity_estimator_.reset();
+    // A stand-up starts with the saturation's limits engaged, until the output has been quiet
+    // for torque_limits_saturation_hold: a load unknown to the controller saturates the stand-up
+    // from its first ticks, and engaging the limits halfway up fell (ANYmal C, +75 %).
+    if (params_.torque_limits_saturation > 0.0) {
+      saturation_limited_ = true;
+      saturation_quiet_ = 0.0;
+    }
+  }
   if (mode == LocomotionMode::Walking) velocity_error_mean_.setZero();
 }
 
@@ -437,8 +448,17 @@ void LocomotionController::apply_torques() {
     } else if (!walking || twist_speed_ < 0.9 * params_.torque_limits_speed) {
       speed_limited_ = false;
     }
+    const double s_on = params_.torque_limits_saturation;
+    if (s_on > 0.0) {  // in every mode with a QP (a load saturates a stand-up too)
+      saturation_quiet_ = saturation_ >= 0.5 * s_on ? 0.0 : saturation_quiet_ + params_.dt;
+      if (saturation_ >= s_on) {
+        saturation_limited_ = true;
+      } else if (saturation_quiet_ >= params_.torque_limits_saturation_hold) {
+        saturation_limited_ = false;
+      }
+    }
     const bool pushed = walking && release_left_ > 0.0;
-    const bool release = !(params_.torque_limits || speed_limited_) || pushed;
+    const bool release = !(params_.torque_limits || speed_limited_ || saturation_limited_) || pushed;
     if (release != released_) {
       torque_limits_->set_scale(release ? 10.0 : 1.0);
       released_ = release;
@@ -449,6 +469,10 @@ void LocomotionController::apply_torques() {
   const Vector& tau = wbc_->torques();
   if (tau.allFinite()) tau_ = tau;  // (always, by construction; the guard costs nothing)
   if (wbc_->clip_excess() > 0.0) ++saturated_;
+  // At a limit: clipped (limits released) or held there by the QP (engaged) alike.
+  bool at_limit = false;
+  for (int j = 0; j < n_; ++j) at_limit = at_limit || std::abs(tau_(j)) >= 0.99 * tau_limit_(j);
+  saturation_ += params_.dt / params_.torque_limits_saturation_time * ((at_limit ? 1.0 : 0.0) - saturation_);
 }
 
 }  // namespace legato

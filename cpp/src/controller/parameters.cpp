@@ -88,6 +88,12 @@ void LocomotionParameters::validate(int n, int n_feet) const {
     throw InvalidParameterError("LocomotionParameters.torque_limits_speed must be > 0 m/s (infinity: never), got " +
                                 std::to_string(torque_limits_speed));
   }
+  if (!(torque_limits_saturation >= 0.0 && torque_limits_saturation < 1.0)) {
+    throw InvalidParameterError("LocomotionParameters.torque_limits_saturation must be in [0, 1) (a fraction of the ticks; 0: never), got " +
+                                std::to_string(torque_limits_saturation));
+  }
+  detail::check_positive(torque_limits_saturation_time, "LocomotionParameters.torque_limits_saturation_time");
+  detail::check_non_negative(torque_limits_saturation_hold, "LocomotionParameters.torque_limits_saturation_hold", "s");
   detail::check_non_negative(foothold_feedback_gain, "LocomotionParameters.foothold_feedback_gain", "s");
   detail::check_non_negative(foothold_feedback_max, "LocomotionParameters.foothold_feedback_max", "m");
   detail::check_positive(foothold_feedback_time, "LocomotionParameters.foothold_feedback_time");

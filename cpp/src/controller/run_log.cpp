@@ -47,6 +47,8 @@ void visit(const LocomotionController& c, V& v) {
   v.scalar("velocity_estimate_y", [&] { return c.estimated_velocity().y(); });
   v.scalar("velocity_estimate_z", [&] { return c.estimated_velocity().z(); });
   v.scalar("command_clamped", [&] { return static_cast<double>(c.command_clamped()); });
+  v.scalar("torque_limits_engaged", [&] { return c.torque_limits_engaged() ? 1.0 : 0.0; });
+  v.scalar("torque_saturation", [&] { return c.saturation(); });
 }
 
 /// Collects the names ("leg_phase_2", "force_estimate_0_z", "tau_11").

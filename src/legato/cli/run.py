@@ -70,7 +70,8 @@ def print_summary(log, out=None) -> None:
         f"  touch-downs        {s['touchdowns']} ({s['late_touchdowns']} ended by the timeout)",
         "  commands           " + _clamp_line(s.get("command_clamped_ticks", {})),
         f"  controller / tick  median {s['controller_us']['median']:.1f} us, p99 {s['controller_us']['p99']:.1f} us, max {s['controller_us']['max']:.0f} us",
-        f"  WBC                {s['wbc_degraded_ticks']} degraded, {s['wbc_failed_ticks']} failed ticks; {s['saturated_ticks']} ticks with a torque clipped",
+        f"  WBC                {s['wbc_degraded_ticks']} degraded, {s['wbc_failed_ticks']} failed ticks; {s['saturated_ticks']} ticks with a torque clipped, "
+        f"{s['torque_limits_engaged_ticks']} with the limits in the QP",
         f"  wall time          {s['wall_s']:.1f} s (real-time factor {s['real_time_factor']:.1f})",
     ]
     print("\n".join(lines), file=out)

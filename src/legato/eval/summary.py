@@ -101,6 +101,7 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, wall, stats) -> di
         "late_touchdowns": int(stats["late_touchdowns"]),
         "touchdowns": int(stats["touchdowns"]),
         "saturated_ticks": int(stats["saturated_ticks"]),
+        "torque_limits_engaged_ticks": int(c[walk, col("torque_limits_engaged")].sum()),
         "wbc_failed_ticks": int(((status == TickStatus.FAILED.value) & active).sum()),
         "wbc_degraded_ticks": int(((status == TickStatus.DEGRADED.value) & active).sum()),
         "controller_us": {"median": float(np.median(ctrl_times[walk])), "p99": float(np.percentile(ctrl_times[walk], 99)),

@@ -360,12 +360,14 @@ def generate_profile(urdf: str | Path, srdf: str | Path | None = None, name: str
                       ("foothold_feedback_gain", "time"), ("height_rate", "speed"), ("height_estimate_rate", "speed"),
                       ("velocity_consensus_gate", "speed"), ("max_command_speed", "speed"),
                       ("max_command_lateral_speed", "speed"), ("torque_limits_speed", "speed"),
+                      ("torque_limits_release_error", "speed"), ("torque_limits_saturation_hold", "time"),
+                      ("torque_limits_saturation", "fraction"),
                       ("max_command_yaw_rate", "rate_sqrt"), ("yaw_acceleration_limit", "rate"),
                       ("damping_kd", "impedance_d")):
         base = float(loco.get(key, d[key]))
         if not math.isfinite(base):
             continue  # no bound in the reference: none here either
-        factor, how = {"length": (s, "x s"), "time": (rs, "x sqrt(s)"), "speed": (rs, "x sqrt(s)"),
+        factor, how = {"fraction": (1.0, "(a fraction of the ticks)"), "length": (s, "x s"), "time": (rs, "x sqrt(s)"), "speed": (rs, "x sqrt(s)"),
                        "rate_sqrt": (1 / rs, "/ sqrt(s)"),
                        "rate": (1 / s, "/ s"), "impedance_d": (ir.mean() / rs, "x inertia ratio / sqrt(s)")}[kind]
         loco_entries.append(Entry(key, base * factor, f"{base:g} {how}"))

@@ -143,8 +143,11 @@ class LocomotionController : private LegTransitionHandler {
   int saturated_ticks() const { return saturated_; }  ///< ticks with a torque clipped
   /// Ticks on which the QP's torque limits were released after a push (torque_limits_release_error).
   int released_ticks() const { return released_ticks_; }
+  /// The low-pass fraction of the ticks with an output torque at its effort limit
+  /// (torque_limits_saturation_time), which torque_limits_saturation compares.
+  double saturation() const { return saturation_; }
   /// The effort limits are a constraint of the QPs this tick (torque_limits, or
-  /// torque_limits_speed reached, and not released after a push).
+  /// torque_limits_speed or torque_limits_saturation reached, and not released after a push).
   bool torque_limits_engaged() const { return torque_limits_ && !released_; }
   const LocomotionTimings& timings() const { return timings_; }
   const LocomotionParameters& parameters() const { return params_; }
@@ -210,6 +213,9 @@ class LocomotionController : private LegTransitionHandler {
   double release_left_ = 0.0;     ///< torque limits released for this long still [s]
   bool released_ = false;
   bool speed_limited_ = false;    ///< torque_limits_speed reached (the limits engaged)
+  bool saturation_limited_ = false;  ///< torque_limits_saturation reached (the limits engaged)
+  double saturation_ = 0.0;       ///< low-pass fraction of the ticks with the output at a limit
+  double saturation_quiet_ = 0.0; ///< how long saturation_ has stayed below half the threshold [s]
   double twist_speed_ = 0.0;      ///< twist_speed() of the shaped twist, set by locomote() [m/s]
   std::vector<bool> contact_flags_;
   // Walking pattern generator (Sec. 3).

@@ -104,6 +104,17 @@ struct LocomotionParameters {
   /// the limits in the QP 5 of 36; README, Robustness); at low speed clipping keeps
   /// more of a push's recovery. Infinity: never. Fixed finite or not when the controller is built.
   double torque_limits_speed = std::numeric_limits<double>::infinity();
+  /// (0..1) Without torque_limits: the effort limits also become a constraint of every level
+  /// (standing up, standing or walking) while the output has been at a limit on more than this fraction of the
+  /// ticks (a low-pass filter of time constant torque_limits_saturation_time); off again once it
+  /// has stayed below half of it for torque_limits_saturation_hold. Steady saturation (an unknown
+  /// load, actuation delay, a speed the clipped trot cannot hold) is where clipping falls; a push
+  /// saturates only briefly, and its first steps stay clipped. 0: never.
+  double torque_limits_saturation = 0.0;
+  double torque_limits_saturation_time = 1.0;  ///< [s] the saturation filter's time constant
+  /// [s] How long the saturation must stay below half of torque_limits_saturation before the
+  /// limits are released (a loaded robot saturates little while standing, at once when it walks).
+  double torque_limits_saturation_hold = 2.0;
   /// At touch-down, the landing leg's reference inherits the stance legs' horizontal tracking
   /// error (the base's lag, a planar rigid motion fitted to the stance feet), so a support
   /// exchange does not reset it.
