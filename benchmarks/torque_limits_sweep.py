@@ -11,8 +11,9 @@ unbounded below torque_limits_speed, its torques clipped to the URDF's efforts);
 `limits[:s]`, the limits in every QP at s times the efforts (`torque_limits = true`; s > 1
 leaves the simulated actuators, which saturate at the efforts, to clip the rest); `release:e`,
 the limits in the QP, released after a push (`torque_limits_release_error = e` m/s);
-`saturation:f[:h]`, the limits engaged while the output saturates on more than a fraction f of the
-ticks (`torque_limits_saturation = f`, held h s, 2 by default, after it falls to f/2); joined by `+`,
+`saturation:f[:h[:t]]`, the limits engaged while the output saturates on more than a fraction f of
+the ticks (`torque_limits_saturation = f`, held h s, 2 by default, after it falls to f/2; filter
+time t s, 1 by default); joined by `+`,
 `saturation:f[:h]+release:e` is both. Prints, per
 check, robot, stack and variant, how many runs fell.
 """
@@ -39,8 +40,9 @@ def controller(robot: str, stack: str, variant: str):
         for part in variant.split("+"):  # e.g. saturation:0.2:2+release:0.5
             kind, _, value = part.partition(":")
             if kind == "saturation":
-                frac, _, hold = value.partition(":")
-                kwargs.update(torque_limits_saturation=float(frac), torque_limits_saturation_hold=float(hold or 2.0))
+                frac, hold, tau = (value.split(":") + ["", ""])[:3]
+                kwargs.update(torque_limits_saturation=float(frac), torque_limits_saturation_hold=float(hold or 2.0),
+                              torque_limits_saturation_time=float(tau or 1.0))
             elif kind == "release":
                 kwargs.update(torque_limits_release_error=float(value))
                 if "saturation" not in variant:
