@@ -112,6 +112,7 @@ void bind_controller(nb::module_& m) {
       .def_rw("terrain_estimation", &P::terrain_estimation)
       .def_rw("terrain_filter_time", &P::terrain_filter_time)
       .def_rw("terrain_max_inclination", &P::terrain_max_inclination)
+      .def_rw("terrain_orientation_fraction", &P::terrain_orientation_fraction)
       .def_rw("safety_supervisor", &P::safety_supervisor)
       .def_rw("safety_max_tilt", &P::safety_max_tilt)
       .def_rw("safety_min_height_fraction", &P::safety_min_height_fraction)

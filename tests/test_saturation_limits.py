@@ -103,3 +103,4 @@ def test_bad_saturation_parameters_are_typed_errors():
         ctrl.set_parameters(torque_limits_saturation=0.0)  # the constraint is built or not with the controller
     ctrl.set_parameters(torque_limits_saturation=0.3, torque_limits_saturation_hold=1.0)
     assert ctrl.parameters.torque_limits_saturation == 0.3
+

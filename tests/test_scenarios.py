@@ -224,8 +224,12 @@ def test_terrain_estimate_on_the_slope():
     assert on_slope.sum() > 2000
     pitch_est = log.column("controller", "terrain_pitch")[on_slope]
     assert np.median(pitch_est) == pytest.approx(-math.radians(10.0), abs=0.04)
-    # ... and the trunk follows it (Sec. 4.6): the base pitch reference includes it.
-    assert np.median(log.column("controller", "pitch_reference")[on_slope]) < -0.1
+    # ... and the trunk follows it (Sec. 4.6), by terrain_orientation_fraction (HyQ: a quarter).
+    frac = sim.ctrl.parameters.terrain_orientation_fraction
+    assert frac == 0.25
+    pitch_ref = log.column("controller", "pitch_reference")[on_slope]
+    assert np.median(pitch_ref) == pytest.approx(frac * np.median(pitch_est), abs=1e-3)
+    assert np.median(pitch_ref) < -0.03
 
 
 def test_disturbance_pushes_the_trunk():

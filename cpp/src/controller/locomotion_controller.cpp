@@ -427,7 +427,8 @@ void LocomotionController::set_task_references() {
   shaper_.shape_orientation(command_.rpy, params_);
   const Eigen::Vector3d& offset = shaper_.rpy_offset();
   const Eigen::Vector2d& terrain = terrain_estimator_.roll_pitch();
-  rpy_ref_ << offset.x() + terrain.x(), offset.y() + terrain.y(), wrap_angle(yaw_ref_ + offset.z());
+  const double k_terrain = params_.terrain_orientation_fraction;
+  rpy_ref_ << offset.x() + k_terrain * terrain.x(), offset.y() + k_terrain * terrain.y(), wrap_angle(yaw_ref_ + offset.z());
   tasks_.orientation->set_reference(quaternion_from_rpy(rpy_ref_.x(), rpy_ref_.y(), rpy_ref_.z()).coeffs(),
                                     OrientationFrame::World, Eigen::Vector3d(0.0, 0.0, yaw_rate),
                                     Eigen::Vector3d::Zero());

@@ -92,6 +92,10 @@ void LocomotionParameters::validate(int n, int n_feet) const {
     throw InvalidParameterError("LocomotionParameters.torque_limits_saturation must be in [0, 1) (a fraction of the ticks; 0: never), got " +
                                 std::to_string(torque_limits_saturation));
   }
+  if (!(terrain_orientation_fraction >= 0.0 && terrain_orientation_fraction <= 1.0)) {
+    throw InvalidParameterError("LocomotionParameters.terrain_orientation_fraction must be in [0, 1], got " +
+                                std::to_string(terrain_orientation_fraction));
+  }
   detail::check_positive(torque_limits_saturation_time, "LocomotionParameters.torque_limits_saturation_time");
   detail::check_non_negative(torque_limits_saturation_hold, "LocomotionParameters.torque_limits_saturation_hold", "s");
   detail::check_non_negative(foothold_feedback_gain, "LocomotionParameters.foothold_feedback_gain", "s");

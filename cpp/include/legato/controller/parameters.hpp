@@ -152,6 +152,9 @@ struct LocomotionParameters {
   bool terrain_estimation = false;
   double terrain_filter_time = 0.3;       ///< [s]
   double terrain_max_inclination = 0.35;  ///< [rad], the estimate is clamped to this
+  /// The fraction of the estimated inclination the trunk's orientation reference follows (the
+  /// swing frame and the friction cones take all of it). 1: parallel to the ground (Sec. 4.6).
+  double terrain_orientation_fraction = 1.0;
 
   // --- The supervisor (controller/safety.hpp). A check that trips sends the controller to
   // Damping. The thresholds leave headroom over what 38 normal runs reached (README, "Safety").
