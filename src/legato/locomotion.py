@@ -33,6 +33,8 @@ _GAIT_FACTORIES = {"trot": Gait.trot, "crawl": Gait.crawl}
 #: [gaits.NAME] keys of a profile.
 GAIT_KEYS = ("cycle_time", "duty_factor", "liftoff_phase", "max_speed", "fast_speed", "fast_from_speed",
              "fast_cycle_time", "fast_duty_factor")
+#: The [gaits.NAME] numbers set on a Gait field of the same name after it is made.
+_GAIT_FIELD_KEYS = GAIT_KEYS[3:]
 #: [gains] keys of a profile (Sec. 5): LocomotionParameters fields.
 GAIN_KEYS = ("stance_kp", "stance_kd", "swing_kp", "swing_kd", "orientation_kp", "orientation_kd")
 
@@ -60,7 +62,7 @@ def profile_gaits(profile: RobotProfile) -> list[Gait]:
                 f"profile {profile.name}: gait {name!r} needs a liftoff_phase list (one phase in "
                 f"[0, 1) per foot, in the order {profile.feet})"
             )
-        for key in ("max_speed", "fast_speed", "fast_from_speed", "fast_cycle_time", "fast_duty_factor"):
+        for key in _GAIT_FIELD_KEYS:
             if key in spec:
                 setattr(g, key, float(spec[key]))
         g.validate(len(profile.feet))

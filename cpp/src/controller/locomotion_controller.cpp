@@ -91,7 +91,7 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
   Stack s = tasks_.stack(stack_kind_, s1_weights);
   if (params_.torque_limits || std::isfinite(params_.torque_limits_speed) || params_.torque_limits_saturation > 0.0) {
     torque_limits_ = std::make_shared<TorqueLimitsConstraint>(*model_);
-    if (!params_.torque_limits) torque_limits_->set_scale(10.0);  // engaged by speed only
+    if (!params_.torque_limits) torque_limits_->set_scale(10.0);  // engaged by speed or saturation only
     released_ = !params_.torque_limits;
     s = s << torque_limits_;
   }
@@ -471,8 +471,7 @@ void LocomotionController::apply_torques() {
   if (tau.allFinite()) tau_ = tau;  // (always, by construction; the guard costs nothing)
   if (wbc_->clip_excess() > 0.0) ++saturated_;
   // At a limit: clipped (limits released) or held there by the QP (engaged) alike.
-  bool at_limit = false;
-  for (int j = 0; j < n_; ++j) at_limit = at_limit || std::abs(tau_(j)) >= 0.99 * tau_limit_(j);
+  const bool at_limit = (tau_.array().abs() >= 0.99 * tau_limit_.array()).any();
   saturation_ += params_.dt / params_.torque_limits_saturation_time * ((at_limit ? 1.0 : 0.0) - saturation_);
 }
 

@@ -54,6 +54,7 @@ void LocomotionParameters::validate(int n, int n_feet) const {
       {safety_still_speed, "LocomotionParameters.safety_still_speed"},
       {damping_kd, "LocomotionParameters.damping_kd"},
       {max_normal_force, "LocomotionParameters.max_normal_force"},
+      {torque_limits_saturation_time, "LocomotionParameters.torque_limits_saturation_time"},
   };
   for (const auto& p : strictly_positive) detail::check_positive(p.value, p.name);
   for (int k = 0; k < 3; ++k) detail::check_positive(swing_kd(k), "LocomotionParameters.swing_kd");
@@ -92,11 +93,7 @@ void LocomotionParameters::validate(int n, int n_feet) const {
     throw InvalidParameterError("LocomotionParameters.torque_limits_saturation must be in [0, 1) (a fraction of the ticks; 0: never), got " +
                                 std::to_string(torque_limits_saturation));
   }
-  if (!(terrain_orientation_fraction >= 0.0 && terrain_orientation_fraction <= 1.0)) {
-    throw InvalidParameterError("LocomotionParameters.terrain_orientation_fraction must be in [0, 1], got " +
-                                std::to_string(terrain_orientation_fraction));
-  }
-  detail::check_positive(torque_limits_saturation_time, "LocomotionParameters.torque_limits_saturation_time");
+  detail::check_range(terrain_orientation_fraction, 0.0, 1.0, "LocomotionParameters.terrain_orientation_fraction");
   detail::check_non_negative(torque_limits_saturation_hold, "LocomotionParameters.torque_limits_saturation_hold", "s");
   detail::check_non_negative(foothold_feedback_gain, "LocomotionParameters.foothold_feedback_gain", "s");
   detail::check_non_negative(foothold_feedback_max, "LocomotionParameters.foothold_feedback_max", "m");

@@ -2,20 +2,33 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "legato/core/errors.hpp"
 
 namespace legato {
 
+namespace {
+
+void check_cycle_time(const std::string& gait, const char* field, double value, const char* context = "") {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw InvalidParameterError("gait '" + gait + "': " + context + field + " must be a finite number > 0 s, got " +
+                                std::to_string(value));
+  }
+}
+
+void check_duty_factor(const std::string& gait, const char* field, double value, const char* context = "") {
+  if (!(value > 0.0 && value < 1.0)) {
+    throw InvalidParameterError("gait '" + gait + "': " + context + field + " must be in (0, 1), got " +
+                                std::to_string(value));
+  }
+}
+
+}  // namespace
+
 void Gait::validate(int n_legs) const {
-  if (!(cycle_time > 0.0) || !std::isfinite(cycle_time)) {
-    throw InvalidParameterError("gait '" + name + "': cycle_time must be a finite number > 0 s, got " +
-                                std::to_string(cycle_time));
-  }
-  if (!(duty_factor > 0.0 && duty_factor < 1.0)) {
-    throw InvalidParameterError("gait '" + name + "': duty_factor must be in (0, 1), got " +
-                                std::to_string(duty_factor));
-  }
+  check_cycle_time(name, "cycle_time", cycle_time);
+  check_duty_factor(name, "duty_factor", duty_factor);
   if (!(max_speed >= 0.0) || !std::isfinite(max_speed)) {
     throw InvalidParameterError("gait '" + name + "': max_speed must be a finite number >= 0 m/s (0: no cap), got " +
                                 std::to_string(max_speed));
@@ -25,14 +38,8 @@ void Gait::validate(int n_legs) const {
                                 std::to_string(fast_speed));
   }
   if (fast_speed > 0.0) {
-    if (!(fast_cycle_time > 0.0) || !std::isfinite(fast_cycle_time)) {
-      throw InvalidParameterError("gait '" + name + "': with fast_speed, fast_cycle_time must be a finite number > 0 s, got " +
-                                  std::to_string(fast_cycle_time));
-    }
-    if (!(fast_duty_factor > 0.0 && fast_duty_factor < 1.0)) {
-      throw InvalidParameterError("gait '" + name + "': with fast_speed, fast_duty_factor must be in (0, 1), got " +
-                                  std::to_string(fast_duty_factor));
-    }
+    check_cycle_time(name, "fast_cycle_time", fast_cycle_time, "with fast_speed, ");
+    check_duty_factor(name, "fast_duty_factor", fast_duty_factor, "with fast_speed, ");
     if (!(fast_from_speed >= 0.0 && fast_from_speed < fast_speed)) {
       throw InvalidParameterError("gait '" + name + "': fast_from_speed must be in [0, fast_speed = " +
                                   std::to_string(fast_speed) + ") m/s, got " + std::to_string(fast_from_speed));
