@@ -14,7 +14,8 @@ the limits in the QP, released after a push (`torque_limits_release_error = e` m
 `saturation:f[:h[:t]]`, the limits engaged while the output saturates on more than a fraction f of
 the ticks (`torque_limits_saturation = f`, held h s, 2 by default, after it falls to f/2; filter
 time t s, 1 by default); joined by `+`,
-`saturation:f[:h]+release:e` is both. Prints, per
+`saturation:f[:h]+release:e` is both; `set:KEY=VALUE[,KEY=VALUE]`, the shipped profile with those
+LocomotionParameters. Prints, per
 check, robot, stack and variant, how many runs fell.
 """
 from __future__ import annotations
@@ -32,6 +33,14 @@ def controller(robot: str, stack: str, variant: str):
     kind, _, value = variant.partition(":")
     if kind == "default":
         return loco.make_locomotion(robot, stack=stack)
+    if kind == "set":  # the shipped profile with parameters set: set:KEY=VALUE[,KEY=VALUE]
+        kwargs = {}
+        for item in value.split(","):
+            key, _, text = item.partition("=")
+            kwargs[key] = {"true": True, "false": False}.get(text.lower(), None)
+            if kwargs[key] is None:
+                kwargs[key] = float(text)
+        return loco.make_locomotion(robot, stack=stack, **kwargs)
     off = {"torque_limits_saturation": 0.0, "torque_limits_release_error": 0.0}  # the profile's, undone
     if kind == "clip":
         return loco.make_locomotion(robot, stack=stack, **off)
@@ -51,8 +60,8 @@ def controller(robot: str, stack: str, variant: str):
                 raise SystemExit(f"unknown part {part!r} of {variant!r}: saturation or release")
         return loco.make_locomotion(robot, stack=stack, **kwargs)
     if kind != "limits":
-        raise SystemExit(f"unknown variant {variant!r}: default, clip, limits[:scale], release:error or "
-                         "saturation:fraction[:hold]")
+        raise SystemExit(f"unknown variant {variant!r}: default, clip, limits[:scale], release:error, "
+                         "saturation:fraction[:hold] or set:KEY=VALUE")
     scale = float(value or 1.0)
     real = loco.load_robot
 
