@@ -215,6 +215,7 @@ void bind_wbc(nb::module_& m) {
       .def(nb::init<const RobotModel&, std::string>(), "model"_a, "name"_a = "torque_limits")
       .def("set_limits", &TorqueLimitsConstraint::set_limits, "limits"_a)
       .def_prop_rw("scale", &TorqueLimitsConstraint::scale, &TorqueLimitsConstraint::set_scale)
+      .def_prop_rw("enabled", &TorqueLimitsConstraint::enabled, &TorqueLimitsConstraint::set_enabled)
       .def_prop_ro("limits", &TorqueLimitsConstraint::limits, nb::rv_policy::copy);
   nb::class_<LinearConstraint, Constraint>(m, "LinearConstraint")
       .def(nb::init<const VariableLayout&, Constraint::Type, int, std::string>(), "layout"_a,

@@ -145,3 +145,55 @@ def test_qp_solver_checks_sizes(recorded_qps):
     s = legato.QpSolver("activeset", p.g.size, p.b.size, p.l.size)
     status, x = s.solve(p)
     assert status == QpStatus.SOLVED and s.solve_us > 0.0 and s.backend == "activeset"
+
+
+def test_rows_without_bounds_are_left_out_exactly():
+    """Rows of C with neither bound (a disabled constraint's, e.g. released torque limits) do not
+    enter the active-set back-end's C Z: the solution equals the same QP's with those rows
+    deleted, to rounding, and DAQP's."""
+    rng = np.random.default_rng(23)
+    for trial in range(30):
+        H, g, A, b, C, l, u, lb, ub = random_qp(rng, n_in=18)
+        dead = np.zeros(C.shape[0], bool)
+        dead[rng.permutation(C.shape[0])[: 6 + trial % 6]] = True
+        l, u = l.copy(), u.copy()
+        l[dead], u[dead] = -BIG, BIG
+        status, x = legato.solve_qp(H, g, A, b, C, l, u, lb, ub, backend="activeset")
+        status_ref, x_kept = legato.solve_qp(H, g, A, b, C[~dead], l[~dead], u[~dead], lb, ub, backend="activeset")
+        assert status == status_ref == QpStatus.SOLVED, (trial, status, status_ref)
+        np.testing.assert_allclose(x, x_kept, rtol=0, atol=1e-10 * max(1.0, np.abs(x_kept).max()))
+        x_ref = daqp(H, g, A, b, C, l, u, lb, ub)
+        np.testing.assert_allclose(x, x_ref, atol=1e-5 * max(1.0, np.abs(x_ref).max()))
+
+
+@pytest.mark.parametrize("stack", ["S1", "S3"])
+def test_a_disabled_torque_limits_constraint_changes_nothing(stack):
+    """TorqueLimitsConstraint.enabled = False (the locomotion controller's released limits): every
+    level's solution equals the stack's without the constraint, on random stance states with warm
+    starts; enabled, the torques stay within the efforts."""
+    from conftest import random_state
+
+    plain = legato.make_controller("hyq", stack=stack)
+    limited = legato.make_controller("hyq", stack=stack)
+    limits = legato._core.TorqueLimitsConstraint(limited.model)
+    wbc = legato.WholeBodyController(limited.model, limited.contacts, limited.wbc.stack << limits)
+    rng = np.random.default_rng(5)
+    q0 = plain.profile.nominal_posture
+    effort = np.asarray(plain.model.joint_torque_limit)
+    bound = 0  # enabled and binding
+    for k in range(200):
+        quat, omega, q, v = random_state(rng, q0, scale=0.5)
+        stance = rng.permutation(4)[: rng.integers(2, 5)]
+        for ctrl in (plain, limited):
+            for f in range(4):
+                ctrl.contacts.set_stance(f, f in stance)
+        limits.enabled = k % 3 != 0
+        clipped = plain.wbc.update(quat, omega, q, v) == legato.TickStatus.CLIPPED
+        status = wbc.update(quat, omega, q, v)
+        assert status in (legato.TickStatus.OK, legato.TickStatus.CLIPPED)
+        if limits.enabled:
+            bound += clipped  # beyond the efforts without the constraint: it binds here
+            assert np.all(np.abs(wbc.torques) <= effort * (1 + 1e-6))
+        else:
+            np.testing.assert_allclose(wbc.torques, plain.wbc.torques, rtol=0, atol=1e-8 * np.abs(plain.wbc.torques).max())
+    assert bound > 10  # the enabled limits bind on some of these states

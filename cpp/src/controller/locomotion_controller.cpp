@@ -91,7 +91,7 @@ LocomotionController::LocomotionController(std::shared_ptr<RobotModel> model,
   Stack s = tasks_.stack(stack_kind_, s1_weights);
   if (params_.torque_limits || std::isfinite(params_.torque_limits_speed) || params_.torque_limits_saturation > 0.0) {
     torque_limits_ = std::make_shared<TorqueLimitsConstraint>(*model_);
-    if (!params_.torque_limits) torque_limits_->set_scale(10.0);  // engaged by speed or saturation only
+    if (!params_.torque_limits) torque_limits_->set_enabled(false);  // engaged by speed or saturation only
     released_ = !params_.torque_limits;
     s = s << torque_limits_;
   }
@@ -461,7 +461,7 @@ void LocomotionController::apply_torques() {
     const bool pushed = walking && release_left_ > 0.0;
     const bool release = !(params_.torque_limits || speed_limited_ || saturation_limited_) || pushed;
     if (release != released_) {
-      torque_limits_->set_scale(release ? 10.0 : 1.0);
+      torque_limits_->set_enabled(!release);
       released_ = release;
     }
     if (pushed) ++released_ticks_;

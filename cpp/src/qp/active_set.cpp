@@ -1,6 +1,7 @@
 // Legato's active-set back-end, part 1: construction, the solve's outline, the elimination of
 // the equalities and the reduced cost (the dual method is in active_set_dual.cpp).
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 
 #include "active_set.hpp"
@@ -63,7 +64,8 @@ ActiveSetBackend::ActiveSetBackend(int n, int n_eq, int n_in, const QpSettings& 
       ukey_(2 * n, -1),
       c_of_key_(2 * (n_in + n), -1),
       last_keys_(n + 1, -1),
-      hints_(2 * (n + 1), -1) {
+      hints_(2 * (n + 1), -1),
+      live_(n_in, 0) {
 }
 
 bool ActiveSetBackend::chain_after(const QpBackend* prev, int shared_rows) {
@@ -93,26 +95,34 @@ QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
   m_ = 0;
   mu_ = 0;
   infeasible_rows_ = false;
-  if (n_in_ > 0) {
+  // Only the rows with a bound enter C Z (a disabled constraint's rows have none, e.g. released
+  // torque limits): row k of CZ_ and cx_ is row live_[k] of C.
+  n_live_ = 0;
+  for (int i = 0; i < n_in_; ++i) {
+    if (p.l[i] > -kNoBound || p.u[i] < kNoBound) live_[n_live_++] = i;
+  }
+  const int nl = n_live_;
+  if (nl > 0) {
     const ActiveSetBackend* q = prev_;
     if (q != nullptr && q->cz_valid_ && q->last_C_ != nullptr && q->last_C_->rows() == p.C.rows() &&
+        q->n_live_ == nl && std::equal(live_.begin(), live_.begin() + nl, q->live_.begin()) &&
         *q->last_C_ == p.C) {
       // A chained level with the level above's inequalities (a cascade's levels share them):
       // Z = Z0 Z' with Z' = [-K'; I] on (pc_[0, rank'), pc_[rank', nz0)), so C Z = (C Z0) Z'
       // and C xp = C xp0 + (C Z0) y_p, from the level above's C Z0 and C xp0. Costs
       // n_in rank' nz instead of n_in r nz (S3's lower levels: r up to 21, rank' 3 to 12).
       const int rk = new_rank_;
-      cx_ = q->cx_;
-      for (int b = 0; b < rk; ++b) cx_.noalias() += w_[b] * q->CZ_.col(pc_[b]);
+      cx_.head(nl) = q->cx_.head(nl);
+      for (int b = 0; b < rk; ++b) cx_.head(nl).noalias() += w_[b] * q->CZ_.col(pc_[b]).head(nl);
       for (int jj = 0; jj < nz; ++jj) {
-        auto c = CZ_.col(jj);
-        c = q->CZ_.col(pc_[rk + jj]);
+        auto c = CZ_.col(jj).head(nl);
+        c = q->CZ_.col(pc_[rk + jj]).head(nl);
         for (int b = 0; b < rk; ++b) {
           const double k = Kp_(b, jj);
-          if (k != 0.0) c.noalias() -= k * q->CZ_.col(pc_[b]);
+          if (k != 0.0) c.noalias() -= k * q->CZ_.col(pc_[b]).head(nl);
         }
       }
-    } else {
+    } else if (nl == n_in_) {
       for (int j = 0; j < nz; ++j) CZ_.col(j) = p.C.col(nonbasic_[j]);
       if (r > 0) {
         for (int i = 0; i < r; ++i) CB_.col(i) = p.C.col(basic_[i]);
@@ -120,11 +130,23 @@ QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
         subtract_product(CZ, CB_.leftCols(r), r, nz);
       }
       cx_.noalias() = p.C * xp_;
+    } else {
+      for (int j = 0; j < nz; ++j) {
+        for (int k = 0; k < nl; ++k) CZ_(k, j) = p.C(live_[k], nonbasic_[j]);
+      }
+      if (r > 0) {
+        for (int i = 0; i < r; ++i) {
+          for (int k = 0; k < nl; ++k) CB_(k, i) = p.C(live_[k], basic_[i]);
+        }
+        auto CZ = CZ_.topLeftCorner(nl, nz);
+        subtract_product(CZ, CB_.topLeftCorner(nl, r), r, nz);
+      }
+      for (int k = 0; k < nl; ++k) cx_[k] = p.C.row(live_[k]).dot(xp_);
     }
     cz_valid_ = true;
     last_C_ = &p.C;
   }
-  for (int i = 0; i < n_in_; ++i) add_row(i, p.l[i], p.u[i]);
+  for (int k = 0; k < nl; ++k) add_row(k, live_[k], p.l[live_[k]], p.u[live_[k]]);
   for (int i = 0; i < n_; ++i) {
     if (p.lb[i] == p.ub[i]) continue;  // fixed: an equality, already eliminated
     add_unit_row(i, p.lb[i], p.ub[i]);

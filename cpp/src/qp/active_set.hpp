@@ -62,8 +62,8 @@ class ActiveSetBackend final : public QpBackend {
   bool eliminate_rows(const QpProblem& p, int row0, int nz0, int r0, const int* nonbasic0, const int* basic0,
                       const Matrix& K0, const Vector& xp0);
   // active_set_dual.cpp: the reduced problem's one-sided rows and the dual method.
-  // Row i of C, two-sided, as one-sided rows in y.
-  void add_row(int i, double lo, double hi);
+  // Row i of C, two-sided, as one-sided rows in y; `row` is its row of CZ_ and cx_.
+  void add_row(int row, int i, double lo, double hi);
   // Bound on variable i. A non-basic variable is one coordinate of y (x_i = xp_i + y_j): its
   // rows are kept as unit rows, whose slack and J^T n cost O(1) and O(nz) instead of O(nz) and
   // O(nz^2). A basic variable's row of Z is dense.
@@ -140,6 +140,8 @@ class ActiveSetBackend final : public QpBackend {
   bool cz_valid_ = false;
   const RowMatrix* last_C_ = nullptr;
   int new_rank_ = 0;
+  std::vector<int> live_;  // the rows of C with a bound in this solve (row k of CZ_ and cx_)
+  int n_live_ = 0;
   int nz_ = 0, rank_ = 0, m_ = 0, mu_ = 0, iterations_ = 0;
   bool infeasible_rows_ = false;
 };

@@ -13,12 +13,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 // Row i of C, two-sided, as one-sided rows in y.
-void ActiveSetBackend::add_row(int i, double lo, double hi) {
+void ActiveSetBackend::add_row(int row, int i, double lo, double hi) {
   const int nz = nz_;
-  const double cx = cx_[i];
+  const double cx = cx_[row];
   const bool has_lo = lo > -kNoBound, has_hi = hi < kNoBound;
   if (!has_lo && !has_hi) return;
-  const auto cz = CZ_.row(i).head(nz);
+  const auto cz = CZ_.row(row).head(nz);
   if (cz.squaredNorm() < 1e-24) {  // the row does not depend on y
     if ((has_lo && lo - cx > 1e-9 * (1.0 + std::abs(lo))) ||
         (has_hi && cx - hi > 1e-9 * (1.0 + std::abs(hi)))) {

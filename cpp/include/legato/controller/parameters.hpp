@@ -92,8 +92,8 @@ struct LocomotionParameters {
   /// and `saturated_ticks` counts it.
   bool torque_limits = false;
   /// [m/s] With torque_limits: while the base's horizontal velocity (leg odometry) differs from
-  /// the shaped command by more than this (a push), the QP's limits are released (raised
-  /// tenfold: the output is clipped, as without torque_limits) for torque_limits_release_time.
+  /// the shaped command by more than this (a push), the QP's limits are released (their rows
+  /// left out of the QP: the output is clipped, as without torque_limits) for torque_limits_release_time.
   /// Clipping keeps more of a push's recovery, the limits keep a trot with actuation delay
   /// (README, Robustness). 0: never released.
   double torque_limits_release_error = 0.0;

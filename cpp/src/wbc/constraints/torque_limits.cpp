@@ -1,6 +1,7 @@
 #include "legato/wbc/constraints/torque_limits.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "legato/core/checks.hpp"
@@ -26,6 +27,11 @@ void TorqueLimitsConstraint::set_scale(double scale) {
 }
 
 void TorqueLimitsConstraint::update(const RobotModel& model, const ContactSet&) {
+  if (!enabled_) {
+    lower_.setConstant(-std::numeric_limits<double>::infinity());
+    upper_.setConstant(std::numeric_limits<double>::infinity());
+    return;
+  }
   const int nv = layout().nv, n = nv - 6, nf = layout().n_feet;
   C_.leftCols(nv) = model.mass_matrix().bottomRows(n);
   C_.rightCols(3 * nf) = -model.feet_jacobian().rightCols(n).transpose();

@@ -20,10 +20,15 @@ class TorqueLimitsConstraint : public Constraint {
   /// nothing and checks nothing beyond its sign.
   void set_scale(double scale);
   double scale() const { return scale_; }
+  /// Disabled, the rows carry no bounds (every QP back-end skips such rows) and update() computes
+  /// nothing: released limits cost the solve nothing. A per-tick switch that allocates nothing.
+  void set_enabled(bool enabled) { enabled_ = enabled; }
+  bool enabled() const { return enabled_; }
 
  private:
   Vector limits_;
   double scale_ = 1.0;
+  bool enabled_ = true;
 };
 
 }  // namespace legato
