@@ -29,6 +29,7 @@ def run(job) -> tuple:
 
     kind, params, duration = TERRAINS[name]
     parameters = {**_terrain_params(robot), **({"terrain_estimation": True} if kind == "steps" else {})}
+    parameters.update({k: v for k, v in overrides.items() if k in parameters})  # --set wins
     noise = SensorNoise.realistic(load_robot(robot)[0]) if noisy else None
     log = _walk(robot, stack, seed, duration, [CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)],
                 noise=noise, terrain=Terrain(kind, params, seed=seed), parameters=parameters, overrides=overrides)
