@@ -15,6 +15,8 @@ import collections
 import warnings
 from concurrent.futures import ProcessPoolExecutor
 
+from legato.cli import _setting  # --set's parser, as `legato run --set`
+
 TERRAINS = {"blocks": ("blocks", {"height": 0.10}, 15.0), "rough": ("rough", {"amplitude": 0.08}, 15.0),
             "steps": ("steps", {"height": 0.10}, 20.0), "steps8": ("steps", {"height": 0.08}, 20.0)}
 
@@ -46,16 +48,6 @@ def seeds_arg(text: str) -> list[int]:
     return out
 
 
-def value(text: str):
-    low = text.lower()
-    if low in ("true", "false"):
-        return low == "true"
-    try:
-        return int(text)
-    except ValueError:
-        return float(text)
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--robots", nargs="+", default=["hyq", "anymal_c"])
@@ -63,10 +55,10 @@ def main() -> None:
     ap.add_argument("--terrains", nargs="+", default=["blocks", "rough"], choices=sorted(TERRAINS))
     ap.add_argument("--seeds", type=seeds_arg, default=seeds_arg("100-119"))
     ap.add_argument("--noise", action="store_true", help="realistic sensor noise (default: none, as the battery)")
-    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--set", action="append", default=[], type=_setting, metavar="KEY=VALUE")
     ap.add_argument("--workers", type=int, default=2)
     args = ap.parse_args()
-    overrides = {k: value(v) for k, v in (s.split("=", 1) for s in args.set)}
+    overrides = dict(args.set)
     jobs = [(r, st, t, sd, args.noise, overrides) for r in args.robots for st in args.stacks
             for t in args.terrains for sd in args.seeds]
     falls, total = collections.Counter(), collections.Counter()

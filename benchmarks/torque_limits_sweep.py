@@ -34,13 +34,9 @@ def controller(robot: str, stack: str, variant: str):
     if kind == "default":
         return loco.make_locomotion(robot, stack=stack)
     if kind == "set":  # the shipped profile with parameters set: set:KEY=VALUE[,KEY=VALUE]
-        kwargs = {}
-        for item in value.split(","):
-            key, _, text = item.partition("=")
-            kwargs[key] = {"true": True, "false": False}.get(text.lower(), None)
-            if kwargs[key] is None:
-                kwargs[key] = float(text)
-        return loco.make_locomotion(robot, stack=stack, **kwargs)
+        from legato.cli import _setting  # `legato run --set`'s parser
+
+        return loco.make_locomotion(robot, stack=stack, **dict(_setting(item) for item in value.split(",")))
     off = {"torque_limits_saturation": 0.0, "torque_limits_release_error": 0.0}  # the profile's, undone
     if kind == "clip":
         return loco.make_locomotion(robot, stack=stack, **off)

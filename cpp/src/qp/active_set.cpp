@@ -122,7 +122,7 @@ QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
           if (k != 0.0) c.noalias() -= k * q->CZ_.col(pc_[b]).head(nl);
         }
       }
-    } else if (nl == n_in_) {
+    } else if (nl == n_in_) {  // every row bounded (the common case): C's whole columns
       for (int j = 0; j < nz; ++j) CZ_.col(j) = p.C.col(nonbasic_[j]);
       if (r > 0) {
         for (int i = 0; i < r; ++i) CB_.col(i) = p.C.col(basic_[i]);
@@ -130,7 +130,7 @@ QpStatus ActiveSetBackend::solve(const QpProblem& p, Eigen::Ref<Vector> x) {
         subtract_product(CZ, CB_.leftCols(r), r, nz);
       }
       cx_.noalias() = p.C * xp_;
-    } else {
+    } else {  // the live rows gathered
       for (int j = 0; j < nz; ++j) {
         for (int k = 0; k < nl; ++k) CZ_(k, j) = p.C(live_[k], nonbasic_[j]);
       }
