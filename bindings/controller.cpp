@@ -90,6 +90,8 @@ void bind_controller(nb::module_& m) {
       .def_rw("torque_limits_saturation", &P::torque_limits_saturation)
       .def_rw("torque_limits_saturation_time", &P::torque_limits_saturation_time)
       .def_rw("torque_limits_saturation_hold", &P::torque_limits_saturation_hold)
+      .def_rw("velocity_accelerometer", &P::velocity_accelerometer)
+      .def_rw("velocity_fusion_time", &P::velocity_fusion_time)
       .def_rw("max_command_lateral_speed", &P::max_command_lateral_speed)
       .def_rw("foothold_feedback_max", &P::foothold_feedback_max)
       .def_rw("foothold_feedback_time", &P::foothold_feedback_time)
@@ -175,9 +177,21 @@ void bind_controller(nb::module_& m) {
                     const std::string&, const HqpSettings&, double, const S1Weights&>(),
            "model"_a.none(), "parameters"_a, "gaits"_a, "stack"_a = "S1", "settings"_a = HqpSettings(),
            "friction"_a = 0.8, "s1_weights"_a = S1Weights())
-      .def("update", &C::update, "quat"_a, "gyro"_a, "q"_a, "dq"_a, "tau_measured"_a,
-           nb::rv_policy::reference_internal,
+      .def("update",
+           nb::overload_cast<const Eigen::Ref<const Eigen::Vector4d>&, const Eigen::Ref<const Eigen::Vector3d>&,
+                             const Eigen::Ref<const legato::Vector>&, const Eigen::Ref<const legato::Vector>&,
+                             const Eigen::Ref<const legato::Vector>&>(&C::update),
+           "quat"_a, "gyro"_a, "q"_a, "dq"_a, "tau_measured"_a, nb::rv_policy::reference_internal,
            "One tick from the sensors; returns the torques (a read-only view, valid until the next tick).")
+      .def("update",
+           nb::overload_cast<const Eigen::Ref<const Eigen::Vector4d>&, const Eigen::Ref<const Eigen::Vector3d>&,
+                             const Eigen::Ref<const Eigen::Vector3d>&, const Eigen::Ref<const legato::Vector>&,
+                             const Eigen::Ref<const legato::Vector>&, const Eigen::Ref<const legato::Vector>&>(&C::update),
+           "quat"_a, "gyro"_a, "accelerometer"_a, "q"_a, "dq"_a, "tau_measured"_a, nb::rv_policy::reference_internal,
+           "One tick with the IMU's accelerometer too (specific force in the base frame [m/s^2], +g up at "
+           "rest; used by velocity_accelerometer); returns the torques.")
+      .def_prop_ro("accelerometer_rejected", &C::accelerometer_rejected,
+                   "Accelerometer readings not used (non-finite or above kMaxSpecificForce) since construction.")
       .def("set_command", &C::set_command, "command"_a)
       .def_prop_ro("command", &C::command, nb::rv_policy::copy)
       .def_prop_ro("twist", &C::twist, nb::rv_policy::copy)

@@ -49,6 +49,7 @@ class SimLoop {
     }
     auto ints = [&](const char* k) { return to_ints(nb::cast<IArray>(layout[k])); };
     quat_ = ints("quat"), gyro_ = ints("gyro"), q_ = ints("q"), dq_ = ints("dq"), tau_ = ints("tau");
+    accel_ = ints("accel");
     contact_adr_ = ints("contact_adr"), qpos_order_ = ints("qpos_order"), qvel_order_ = ints("qvel_order");
     foot_sites_ = ints("foot_sites"), non_foot_ = ints("non_foot_geoms"), root_ = ints("root_geoms");
     foot_zone_ = nb::cast<double>(layout["foot_zone"]);
@@ -57,16 +58,18 @@ class SimLoop {
     if (m_->nu != n_) throw DimensionError("SimLoop: the model has " + std::to_string(m_->nu) + " actuators");
     quat_in_.setZero();
     gyro_in_.setZero();
+    accel_in_.setZero();
     qv_.setZero(n_);
     dqv_.setZero(n_);
     tauv_.setZero(n_);
   }
 
   // Ticks [k0, k1): read the sensors, add the noise (pre-drawn standard normals, one row per
-  // tick, in Sensors.read's order), run the controller, apply its torques through the delay ring,
-  // log, step. Returns the tick after the last run (k1, or the tick MuJoCo reset the state + 1).
+  // tick, in Sensors.read's order; the accelerometer's, bias included, in accel_noise, one row
+  // per tick or none), run the controller, apply its torques through the delay ring, log, step.
+  // Returns the tick after the last run (k1, or the tick MuJoCo reset the state + 1).
   std::pair<int, int> run(int k0, int k1, nb::dict logs, Array2 noise, Array1 noise_std, Array1 gyro_bias,
-                          Array2 ring, int ring_index, bool log) {
+                          Array2 accel_noise, Array2 ring, int ring_index, bool log) {
     const double dt = m_->opt.timestep;
     double* c_log = nullptr;
     double *in_log = nullptr, *qpos_log = nullptr, *qvel_log = nullptr, *feet_log = nullptr, *grf_log = nullptr;
@@ -94,6 +97,11 @@ class SimLoop {
       const double* sd = d_->sensordata;
       for (int i = 0; i < 4; ++i) quat_in_[i] = sd[quat_[i]];
       for (int i = 0; i < 3; ++i) gyro_in_[i] = sd[gyro_[i]];
+      for (int i = 0; i < 3; ++i) accel_in_[i] = sd[accel_[i]];
+      if (accel_noise.shape(0) > 0) {
+        const double* a = accel_noise.data() + static_cast<size_t>(k) * 3;
+        for (int i = 0; i < 3; ++i) accel_in_[i] += a[i];
+      }
       for (int i = 0; i < n_; ++i) qv_[i] = sd[q_[i]], dqv_[i] = sd[dq_[i]], tauv_[i] = sd[tau_[i]];
       if (noisy) {
         const double* z = noise.shape(1) > 0 ? noise.data() + static_cast<size_t>(k) * noise.shape(1) : nullptr;
@@ -125,7 +133,7 @@ class SimLoop {
         }
       }
       // ---- controller and actuators (Plant.apply_torques)
-      const Vector& tau = ctrl_.update(quat_in_, gyro_in_, qv_, dqv_, tauv_);
+      const Vector& tau = ctrl_.update(quat_in_, gyro_in_, accel_in_, qv_, dqv_, tauv_);
       if (delay_len == 1) {
         for (int i = 0; i < n_; ++i) d_->ctrl[i] = tau[i];
       } else {
@@ -144,6 +152,7 @@ class SimLoop {
         for (int i = 0; i < n_; ++i) in[j++] = qv_[i];
         for (int i = 0; i < n_; ++i) in[j++] = dqv_[i];
         for (int i = 0; i < n_; ++i) in[j++] = tauv_[i];
+        for (int i = 0; i < 3; ++i) in[j++] = accel_in_[i];
         const size_t nq = qpos_order_.size(), nv = qvel_order_.size();
         for (size_t i = 0; i < nq; ++i) qpos_log[k * nq + i] = d_->qpos[qpos_order_[i]];
         for (size_t i = 0; i < nv; ++i) qvel_log[k * nv + i] = d_->qvel[qvel_order_[i]];
@@ -204,11 +213,11 @@ class SimLoop {
   mjData* d_;
   LocomotionController& ctrl_;
   void (*step_)(const mjModel*, mjData*) = nullptr;
-  std::vector<int> quat_, gyro_, q_, dq_, tau_, contact_adr_, qpos_order_, qvel_order_, foot_sites_, non_foot_, root_;
+  std::vector<int> quat_, gyro_, accel_, q_, dq_, tau_, contact_adr_, qpos_order_, qvel_order_, foot_sites_, non_foot_, root_;
   double foot_zone_ = 0.0;
   int n_ = 0;
   Eigen::Vector4d quat_in_;
-  Eigen::Vector3d gyro_in_;
+  Eigen::Vector3d gyro_in_, accel_in_;
   Vector qv_, dqv_, tauv_;
 };
 
@@ -221,7 +230,7 @@ void bind_sim_loop(nb::module_& m) {
   nb::class_<SimLoop>(m, "_SimLoop")
       .def(nb::init<uintptr_t, uintptr_t, const std::string&, LocomotionController&, nb::dict>(),
            "model"_a, "data"_a, "libmujoco"_a, "controller"_a, "layout"_a, nb::keep_alive<1, 5>())
-      .def("run", &SimLoop::run, "k0"_a, "k1"_a, "logs"_a, "noise"_a, "noise_std"_a, "gyro_bias"_a, "ring"_a,
+      .def("run", &SimLoop::run, "k0"_a, "k1"_a, "logs"_a, "noise"_a, "noise_std"_a, "gyro_bias"_a, "accel_noise"_a, "ring"_a,
            "ring_index"_a, "log"_a,
            "Runs ticks [k0, k1); returns (the tick after the last, earlier if MuJoCo reset the state, "
            "the delay ring's index).");

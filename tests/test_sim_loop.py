@@ -3,6 +3,7 @@ same seed, commands, pushes, noise and delay give the same log, bit for bit."""
 import numpy as np
 import pytest
 
+from legato.locomotion import make_locomotion
 from legato.sim.plant import Disturbance, PlantOptions
 from legato.sim.runner import CommandPoint, CommandSchedule, Simulation, cpp_loop_available
 from legato.sim.sensors import SensorNoise
@@ -42,16 +43,18 @@ def same_logs(a, b):
         assert np.array_equal(x, y, equal_nan=True), (k, np.nanmax(np.abs(x - y)))
 
 
-@pytest.mark.parametrize("robot,stack,noise,delay", [
-    ("hyq", "S1", True, 0.002),
-    ("anymal_c", "S3", True, 0.0),
-    ("go1", "S1", False, 0.001),
+@pytest.mark.parametrize("robot,stack,noise,delay,fused", [
+    ("hyq", "S1", True, 0.002, False),
+    ("anymal_c", "S3", True, 0.0, False),
+    ("go1", "S1", False, 0.001, False),
+    ("anymal_c", "S1", True, 0.001, True),  # the accelerometer's noise and the fused velocity estimate
 ])
-def test_cpp_loop_gives_the_python_loops_log(robot, stack, noise, delay):
+def test_cpp_loop_gives_the_python_loops_log(robot, stack, noise, delay, fused):
     runs, progress = {}, {}
     for loop in ("python", "cpp"):
         calls = progress[loop] = []
-        sim = Simulation(robot, stack=stack, seed=7, noise=SensorNoise.realistic() if noise else None,
+        ctrl = make_locomotion(robot, stack=stack, velocity_accelerometer=True) if fused else None
+        sim = Simulation(robot, ctrl, stack=stack, seed=7, noise=SensorNoise.realistic() if noise else None,
                          plant=PlantOptions(actuation_delay=delay, payload_kg=2.0))
         runs[loop] = sim.run(3.5, schedule(), walk_start=2.5, disturbances=pushes(), loop=loop,
                              progress=lambda t, total, _c=calls: _c.append((t, total)))

@@ -202,12 +202,13 @@ int run_locomotion(const char* urdf, const char* stack, int release = 0) {
   p.stand_up_time = 0.3;
   p.stand_down_time = 0.3;
   p.safety_saturation_time = 1e9;
+  p.velocity_accelerometer = true;  // the fused velocity estimate (and, on some ticks, without a reading)
   std::vector<Gait> gaits = {Gait::trot(0.8, 0.65), Gait::crawl(1.6, 0.8)};
   LocomotionController loco(model, p, gaits, stack);
   std::mt19937 rng(11);
   std::normal_distribution<double> noise(0.0, 1.0);
   Eigen::Vector4d quat(0, 0, 0, 1);
-  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero(), accel(0.0, 0.0, 9.81);
   Vector q = p.nominal_posture, dq = Vector::Zero(12), tau = Vector::Zero(12);
   LocomotionCommand cmd;
   auto tick = [&](int i) {
@@ -230,7 +231,13 @@ int run_locomotion(const char* urdf, const char* stack, int release = 0) {
     if (i == 6700) loco.reset();                     // lying still in Damping
     if (i == 6750) loco.stand_up();
     if (i == 7100) loco.passive();
-    loco.update(quat, gyro, q, dq, tau);
+    for (int k = 0; k < 3; ++k) accel[k] = (k == 2 ? 9.81 : 0.0) + 0.5 * noise(rng);
+    if (i % 500 == 7) accel[1] = std::nan("");  // not used this tick
+    if (i % 7 == 3) {
+      loco.update(quat, gyro, q, dq, tau);  // no accelerometer reading: the odometry alone
+    } else {
+      loco.update(quat, gyro, accel, q, dq, tau);
+    }
   };
   loco.update(quat, gyro, q, dq, tau);  // Idle
   loco.stand_up();

@@ -1341,6 +1341,18 @@ class LocomotionParameters:
     def torque_limits_saturation_hold(self, arg: float, /) -> None: ...
 
     @property
+    def velocity_accelerometer(self) -> bool: ...
+
+    @velocity_accelerometer.setter
+    def velocity_accelerometer(self, arg: bool, /) -> None: ...
+
+    @property
+    def velocity_fusion_time(self) -> float: ...
+
+    @velocity_fusion_time.setter
+    def velocity_fusion_time(self, arg: float, /) -> None: ...
+
+    @property
     def max_command_lateral_speed(self) -> float: ...
 
     @max_command_lateral_speed.setter
@@ -1655,9 +1667,22 @@ class LocomotionTimings:
 class LocomotionController:
     def __init__(self, model: RobotModel | None, parameters: LocomotionParameters, gaits: Sequence[Gait], stack: str = 'S1', settings: HqpSettings = ..., friction: float = 0.8, s1_weights: S1Weights = ...) -> None: ...
 
+    @overload
     def update(self, quat: numpy.typing.ArrayLike, gyro: numpy.typing.ArrayLike, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau_measured: numpy.typing.ArrayLike) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]:
         """
         One tick from the sensors; returns the torques (a read-only view, valid until the next tick).
+        """
+
+    @overload
+    def update(self, quat: numpy.typing.ArrayLike, gyro: numpy.typing.ArrayLike, accelerometer: numpy.typing.ArrayLike, q: numpy.typing.ArrayLike, dq: numpy.typing.ArrayLike, tau_measured: numpy.typing.ArrayLike) -> Annotated[NDArray[numpy.float64], dict(shape=(None,), order='C', writable=False)]:
+        """
+        One tick with the IMU's accelerometer too (specific force in the base frame [m/s^2], +g up at rest; used by velocity_accelerometer); returns the torques.
+        """
+
+    @property
+    def accelerometer_rejected(self) -> int:
+        """
+        Accelerometer readings not used (non-finite or above kMaxSpecificForce) since construction.
         """
 
     def set_command(self, command: LocomotionCommand) -> None: ...

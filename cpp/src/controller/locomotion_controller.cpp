@@ -204,9 +204,33 @@ void LocomotionController::set_gait_timing(double cycle_time, double duty_factor
 
 const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4d>& quat,
                                            const Eigen::Ref<const Eigen::Vector3d>& gyro,
+                                           const Eigen::Ref<const Eigen::Vector3d>& accelerometer,
                                            const Eigen::Ref<const Vector>& q,
                                            const Eigen::Ref<const Vector>& dq,
                                            const Eigen::Ref<const Vector>& tau_measured) {
+  accel_valid_ = accelerometer.allFinite() && accelerometer.norm() <= kMaxSpecificForce;
+  if (accel_valid_) {
+    accel_ = accelerometer;
+  } else {
+    ++accel_rejected_;
+  }
+  return tick(quat, gyro, q, dq, tau_measured);
+}
+
+const Vector& LocomotionController::update(const Eigen::Ref<const Eigen::Vector4d>& quat,
+                                           const Eigen::Ref<const Eigen::Vector3d>& gyro,
+                                           const Eigen::Ref<const Vector>& q,
+                                           const Eigen::Ref<const Vector>& dq,
+                                           const Eigen::Ref<const Vector>& tau_measured) {
+  accel_valid_ = false;
+  return tick(quat, gyro, q, dq, tau_measured);
+}
+
+const Vector& LocomotionController::tick(const Eigen::Ref<const Eigen::Vector4d>& quat,
+                                         const Eigen::Ref<const Eigen::Vector3d>& gyro,
+                                         const Eigen::Ref<const Vector>& q,
+                                         const Eigen::Ref<const Vector>& dq,
+                                         const Eigen::Ref<const Vector>& tau_measured) {
   const auto t0 = Clock::now();
   read_sensors(quat, gyro, q, dq, tau_measured);  // and the model update (Pinocchio)
   const auto t_model = Clock::now();
@@ -271,8 +295,14 @@ void LocomotionController::estimate() {
   for (int i = 0; i < nf_; ++i) legs_.set_contact(i, contact_estimator_.contact(i), params_.dt);
   height_estimator_.update(*model_, legs_.stance_flags(), params_.height_estimate_rate, params_.dt);
   for (int i = 0; i < nf_; ++i) contact_flags_[i] = legs_[i].contact;
-  velocity_estimator_.update(*model_, legs_.stance_flags(), contact_flags_, params_.dt, params_.velocity_filter_time,
-                              params_.velocity_consensus_gate);
+  if (params_.velocity_accelerometer && accel_valid_) {
+    velocity_estimator_.update_fused(*model_, legs_.stance_flags(), contact_flags_, accel_,
+                                     Eigen::Vector3d(0.0, 0.0, -model_->gravity()), params_.dt,
+                                     params_.velocity_fusion_time, params_.velocity_consensus_gate);
+  } else {
+    velocity_estimator_.update(*model_, legs_.stance_flags(), contact_flags_, params_.dt,
+                               params_.velocity_filter_time, params_.velocity_consensus_gate);
+  }
   if (mode_ == LocomotionMode::Standing || mode_ == LocomotionMode::Walking) {
     terrain_estimator_.update(*model_, legs_.stance_flags(), params_.terrain_estimation, params_.dt,
                               params_.terrain_filter_time, params_.terrain_max_inclination);

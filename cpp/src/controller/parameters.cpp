@@ -98,6 +98,7 @@ void LocomotionParameters::validate(int n, int n_feet) const {
   detail::check_non_negative(foothold_feedback_gain, "LocomotionParameters.foothold_feedback_gain", "s");
   detail::check_non_negative(foothold_feedback_max, "LocomotionParameters.foothold_feedback_max", "m");
   detail::check_positive(foothold_feedback_time, "LocomotionParameters.foothold_feedback_time");
+  detail::check_positive(velocity_fusion_time, "LocomotionParameters.velocity_fusion_time");
   detail::check_positive(velocity_filter_time, "LocomotionParameters.velocity_filter_time");
   detail::check_positive(velocity_consensus_gate, "LocomotionParameters.velocity_consensus_gate");
   detail::check_non_negative(contact_confirm_time, "LocomotionParameters.contact_confirm_time", "s");

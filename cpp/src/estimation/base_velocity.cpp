@@ -12,6 +12,22 @@ BaseVelocityEstimator::BaseVelocityEstimator(int n_feet)
 void BaseVelocityEstimator::update(const RobotModel& model, const std::vector<bool>& stance,
                                    const std::vector<bool>& contact, double dt, double filter_time,
                                    double gate) {
+  if (consensus(model, stance, contact, filtered_, gate) == 0) return;
+  low_pass(filtered_, raw_, dt, filter_time);
+}
+
+void BaseVelocityEstimator::update_fused(const RobotModel& model, const std::vector<bool>& stance,
+                                         const std::vector<bool>& contact, const Eigen::Vector3d& specific_force,
+                                         const Eigen::Vector3d& gravity_world, double dt, double fusion_time,
+                                         double gate) {
+  filtered_ += dt * (model.rotation_base_to_world() * specific_force + gravity_world);  // the prediction
+  if (consensus(model, stance, contact, filtered_, gate) == 0) return;
+  filtered_ += std::min(1.0, dt / fusion_time) * (raw_ - filtered_);
+}
+
+int BaseVelocityEstimator::consensus(const RobotModel& model, const std::vector<bool>& stance,
+                                     const std::vector<bool>& contact, const Eigen::Vector3d& reference,
+                                     double gate) {
   const int nf = model.n_feet();
   int n = 0;
   for (int pass = 0; pass < 2 && n == 0; ++pass) {  // contact-confirmed stance feet first
@@ -23,7 +39,7 @@ void BaseVelocityEstimator::update(const RobotModel& model, const std::vector<bo
   }
   std::fill(slipping_.begin(), slipping_.end(), 0);
   feet_used_ = n;
-  if (n == 0) return;
+  if (n == 0) return 0;
   if (n >= 3) {
     for (int k = 0; k < 3; ++k) {  // component-wise median (the mean of the middle two if even)
       for (int j = 0; j < n; ++j) scratch_[j] = foot_v_[used_[j]](k);
@@ -39,13 +55,13 @@ void BaseVelocityEstimator::update(const RobotModel& model, const std::vector<bo
     if ((a - b).norm() <= gate) {
       raw_ = 0.5 * (a + b);
     } else {
-      raw_ = (a - filtered_).norm() <= (b - filtered_).norm() ? a : b;
+      raw_ = (a - reference).norm() <= (b - reference).norm() ? a : b;
     }
   } else {
     raw_ = foot_v_[used_[0]];
   }
   for (int j = 0; j < n; ++j) slipping_[used_[j]] = (foot_v_[used_[j]] - raw_).norm() > gate ? 1 : 0;
-  low_pass(filtered_, raw_, dt, filter_time);
+  return n;
 }
 
 void BaseVelocityEstimator::reset() {

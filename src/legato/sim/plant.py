@@ -115,7 +115,8 @@ class Plant:
         self.n = len(self.joint_names)
         self.nf = len(profile.feet)
         self.root_body = self.sim.root_body
-        self.sensors = Sensors(self.sim.sensor_slices, self.n, noise, self.rng)
+        self.sensors = Sensors(self.sim.sensor_slices, self.n, noise, self.rng,
+                               accel_rng=np.random.default_rng([self.seed, 1]))
         m = self.model
         self._contact_adr = np.array([[a, a + 1, a + 2] for a in (
             m.sensor_adr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_contact")] for f in profile.feet)])
@@ -207,7 +208,8 @@ class Plant:
 
     # ------------------------------------------------------------------ the seam
     def read_sensors(self) -> tuple:
-        """(quat xyzw, gyro, q, dq, tau): views of one buffer, rewritten at each call."""
+        """(quat xyzw, gyro, q, dq, tau): views of one buffer, rewritten at each call (the
+        accelerometer's reading in the same buffer: `sensors.accel`)."""
         self.sensors.read(self.data.sensordata)
         return self.sensors.views
 

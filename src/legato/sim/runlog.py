@@ -83,7 +83,8 @@ class RunRecorder:
         self.columns = {
             "controller": list(controller_fields),
             "inputs": ["quat_x", "quat_y", "quat_z", "quat_w", "gyro_x", "gyro_y", "gyro_z",
-                       *[f"q_{j}" for j in names], *[f"dq_{j}" for j in names], *[f"tau_{j}" for j in names]],
+                       *[f"q_{j}" for j in names], *[f"dq_{j}" for j in names], *[f"tau_{j}" for j in names],
+                       "accel_x", "accel_y", "accel_z"],
             "qpos": ["base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz", *[f"q_{j}" for j in names]],
             "qvel": ["base_vx", "base_vy", "base_vz", "base_wx", "base_wy", "base_wz", *[f"dq_{j}" for j in names]],
             "feet": [f"{f}_{c}" for f in feet for c in "xyz"],

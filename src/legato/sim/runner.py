@@ -95,7 +95,8 @@ class Simulation:
         sl = plant.sim.sensor_slices
         rng_span = lambda sl_: np.arange(sl_.start, sl_.stop, dtype=np.int64)  # noqa: E731
         layout = {
-            "quat": sens._quat_idx.astype(np.int64), "gyro": rng_span(sl["gyro"]), "q": rng_span(sl["q"]),
+            "quat": sens._quat_idx.astype(np.int64), "gyro": rng_span(sl["gyro"]), "accel": rng_span(sl["accel"]),
+            "q": rng_span(sl["q"]),
             "dq": rng_span(sl["dq"]), "tau": rng_span(sl["tau"]),
             "contact_adr": plant._contact_adr.reshape(-1).astype(np.int64),
             "qpos_order": plant.qpos_order.astype(np.int64), "qvel_order": plant.qvel_order.astype(np.int64),
@@ -111,6 +112,12 @@ class Simulation:
         else:
             noise = np.zeros((0, 0))
         bias = np.ascontiguousarray(sens.gyro_bias, dtype=float)
+        if sens._accel_noisy:  # Sensors.read's accelerometer noise, bias included, tick by tick
+            z = (sens.accel_rng.normal(0.0, nz.accel_std, (n_ticks, 3)) if nz.accel_std > 0
+                 else np.zeros((n_ticks, 3)))
+            accel_noise = np.ascontiguousarray(sens.accel_bias + z)
+        else:
+            accel_noise = np.zeros((0, 0))
         ring, ring_i = plant._commands, plant._command_i
         k, failure = 0, None
         while k < n_ticks:
@@ -122,7 +129,7 @@ class Simulation:
                 end = min(end, max(pushes.next_tick, k + 1))
             if progress is not None:
                 end = min(end, -(-k // report_every) * report_every + 1)
-            done, ring_i = loop.run(k, end, logs, noise, std, bias, ring, ring_i, log)
+            done, ring_i = loop.run(k, end, logs, noise, std, bias, accel_noise, ring, ring_i, log)
             if cmd_log is not None:
                 cmd_log[k:done] = command_row
             if done < end:  # MuJoCo reset the state
@@ -187,6 +194,7 @@ class Simulation:
         report_every = max(1, int(round(1.0 / dt)))
         pushes = DisturbanceSchedule(disturbances, walk_start, dt)
         quat, gyro, q, dq, tau = plant.sensors.views
+        accel = plant.sensors.accel
         inputs = plant.sensors.values
         data = plant.data
         update, write_log = ctrl.update, ctrl.write_log
@@ -216,7 +224,7 @@ class Simulation:
         for k in range(0 if not use_cpp else n_ticks, n_ticks):
             events(k)
             read_sensors()
-            apply_torques(update(quat, gyro, q, dq, tau))
+            apply_torques(update(quat, gyro, accel, q, dq, tau))
             if log:
                 write_log(c_log[k])
                 in_log[k] = inputs

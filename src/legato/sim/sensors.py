@@ -1,8 +1,9 @@
 """The simulated sensors: what a real robot measures, from MuJoCo's sensor data, with noise.
 
-The controller's only inputs: IMU orientation quaternion (x, y, z, w) and gyro (base frame),
-joint positions, velocities and torques. Noise is white per sample, biases are drawn once per
-run, all from one seeded generator (runs are reproducible).
+The controller's only inputs: IMU orientation quaternion (x, y, z, w), gyro and accelerometer
+(base frame), joint positions, velocities and torques. Noise is white per sample, biases are
+drawn once per run, from seeded generators (runs are reproducible); the accelerometer's from a
+generator of its own, so that adding it left every other reading's noise as it was.
 """
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ class SensorNoise:
     q_std: float = 0.0           #: [rad]
     dq_std: float = 0.0          #: [rad/s]
     tau_std: float = 0.0         #: [N m]
+    accel_std: float = 0.0       #: [m/s^2], the accelerometer's white noise
+    accel_bias_std: float = 0.0  #: [m/s^2], its bias of each axis ~ N(0, std)
 
     def __post_init__(self):
         for f in dataclasses.fields(self):
@@ -37,7 +40,8 @@ class SensorNoise:
 
     @classmethod
     def realistic(cls, model=None) -> SensorNoise:
-        """Orders of magnitude of a tactical-grade IMU and 16-bit encoders, and 0.5 N m of torque
+        """Orders of magnitude of a tactical-grade IMU (accelerometer: 0.02 m/s^2 per sample, a
+        0.02 m/s^2 bias) and 16-bit encoders, and 0.5 N m of torque
         noise for a robot of ANYmal C's size or larger; for a smaller `model` (a RobotModel), the
         torque noise shrinks with mass x leg length (Go1 0.08 N m, Solo-12 0.012 N m): 0.5 N m on a
         2.5 kg robot is a quarter of what it needs to stand."""
@@ -48,7 +52,7 @@ class SensorNoise:
                             for i in range(model.n_feet)])
             tau *= min(1.0, model.total_mass * legs / cls.REFERENCE_SIZE)
         return cls(gyro_std=0.005, gyro_bias_std=0.002, orientation_std=0.002, q_std=1e-4,
-                   dq_std=0.01, tau_std=tau)
+                   dq_std=0.01, tau_std=tau, accel_std=0.02, accel_bias_std=0.02)
 
     def any(self) -> bool:
         return any(v > 0 for v in dataclasses.astuple(self))
@@ -67,21 +71,31 @@ def quat_mul_xyzw(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 class Sensors:
-    """Reads MuJoCo's sensor block into one buffer, `values` = [quat xyzw, gyro, q, dq, tau],
-    and adds the noise. `views` are (quat, gyro, q, dq, tau) slices of it, never reallocated."""
+    """Reads MuJoCo's sensor block into one buffer, `values` = [quat xyzw, gyro, q, dq, tau,
+    accel], and adds the noise. `views` are (quat, gyro, q, dq, tau) slices of it and `accel` the
+    accelerometer's (the specific force in the base frame, +g up at rest), never reallocated.
+    `accel_rng` draws the accelerometer's noise (default: a generator seeded from `rng`)."""
 
-    def __init__(self, slices: dict, n_joints: int, noise: SensorNoise | None, rng: np.random.Generator):
+    def __init__(self, slices: dict, n_joints: int, noise: SensorNoise | None, rng: np.random.Generator,
+                 accel_rng: np.random.Generator | None = None):
         self.noise = noise or SensorNoise()
-        self._noisy = self.noise.any()  # once: read() runs every tick
+        nz = self.noise
+        self._noisy = any(v > 0 for k, v in dataclasses.asdict(nz).items() if not k.startswith("accel"))
         self.rng = rng
-        self.gyro_bias = rng.normal(0.0, self.noise.gyro_bias_std, 3) if self.noise.gyro_bias_std > 0 else np.zeros(3)
+        self.gyro_bias = rng.normal(0.0, nz.gyro_bias_std, 3) if nz.gyro_bias_std > 0 else np.zeros(3)
+        self.accel_rng = accel_rng if accel_rng is not None else rng.spawn(1)[0]  # rng's stream untouched
+        self.accel_bias = (self.accel_rng.normal(0.0, nz.accel_bias_std, 3) if nz.accel_bias_std > 0
+                           else np.zeros(3))
+        self._accel_noisy = nz.accel_std > 0 or nz.accel_bias_std > 0
         q0 = slices["quat"].start
         self._quat_idx = np.array([q0 + 1, q0 + 2, q0 + 3, q0])  # MuJoCo's (w, x, y, z) to (x, y, z, w)
         self._gyro, self._q, self._dq, self._tau = slices["gyro"], slices["q"], slices["dq"], slices["tau"]
+        self._accel = slices["accel"]
         n = self.n = n_joints
-        self.values = np.zeros(7 + 3 * n)
+        self.values = np.zeros(10 + 3 * n)
         v = self.values
-        self.views = (v[0:4], v[4:7], v[7:7 + n], v[7 + n:7 + 2 * n], v[7 + 2 * n:])
+        self.views = (v[0:4], v[4:7], v[7:7 + n], v[7 + n:7 + 2 * n], v[7 + 2 * n:7 + 3 * n])
+        self.accel = v[7 + 3 * n:]
 
     def read(self, sensordata: np.ndarray) -> None:
         quat, gyro, q, dq, tau = self.views
@@ -90,6 +104,10 @@ class Sensors:
         q[:] = sensordata[self._q]
         dq[:] = sensordata[self._dq]
         tau[:] = sensordata[self._tau]
+        self.accel[:] = sensordata[self._accel]
+        if self._accel_noisy:
+            nz = self.noise
+            self.accel += self.accel_bias + (self.accel_rng.normal(0.0, nz.accel_std, 3) if nz.accel_std > 0 else 0.0)
         if not self._noisy:
             return
         nz, rng = self.noise, self.rng

@@ -15,7 +15,8 @@ What the builder does, and why (issue 3):
 * every foot frame gets a sphere (the URDF's, or ``foot_radius``) and a site;
 * a torque actuator per joint, limited to the URDF's effort limit; optional rotor armature;
 * a floor plane with friction mu (0.8, Sec. 5), 1 kHz, the robot's self-collisions off;
-* sensors: an IMU site on the root body (frame quaternion, gyro), joint encoders, actuator forces.
+* sensors: an IMU site on the root body (frame quaternion, gyro, accelerometer), joint encoders,
+  actuator forces.
 """
 from __future__ import annotations
 
@@ -291,6 +292,8 @@ def build_spec(urdf_path: str | Path, joint_names: list[str], foot_names: list[s
                     objtype=mujoco.mjtObj.mjOBJ_SITE, objname="imu")
     spec.add_sensor(name="imu_gyro", type=mujoco.mjtSensor.mjSENS_GYRO,
                     objtype=mujoco.mjtObj.mjOBJ_SITE, objname="imu")
+    spec.add_sensor(name="imu_accel", type=mujoco.mjtSensor.mjSENS_ACCELEROMETER,
+                    objtype=mujoco.mjtObj.mjOBJ_SITE, objname="imu")
     for jn in joint_names:
         spec.add_sensor(name=f"{jn}_pos", type=mujoco.mjtSensor.mjSENS_JOINTPOS,
                         objtype=mujoco.mjtObj.mjOBJ_JOINT, objname=jn)
@@ -396,6 +399,7 @@ def build_model(urdf_path: str | Path, joint_names: list[str], foot_names: list[
     slices = {
         "quat": slice(adr[sid("imu_quat")], adr[sid("imu_quat")] + 4),
         "gyro": slice(adr[sid("imu_gyro")], adr[sid("imu_gyro")] + 3),
+        "accel": slice(adr[sid("imu_accel")], adr[sid("imu_accel")] + 3),
         "q": slice(adr[sid(f"{joint_names[0]}_pos")], adr[sid(f"{joint_names[0]}_pos")] + n),
         "dq": slice(adr[sid(f"{joint_names[0]}_vel")], adr[sid(f"{joint_names[0]}_vel")] + n),
         "tau": slice(adr[sid(f"{joint_names[0]}_tau")], adr[sid(f"{joint_names[0]}_tau")] + n),

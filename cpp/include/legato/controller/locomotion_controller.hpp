@@ -69,6 +69,18 @@ class LocomotionController : private LegTransitionHandler {
                        const Eigen::Ref<const Eigen::Vector3d>& gyro,
                        const Eigen::Ref<const Vector>& q, const Eigen::Ref<const Vector>& dq,
                        const Eigen::Ref<const Vector>& tau_measured);
+  /// The same with the IMU's accelerometer: the specific force in the base frame [m/s^2] (at
+  /// rest +g along the base's up axis), used by velocity_accelerometer. A non-finite reading or
+  /// one above kMaxSpecificForce is not used this tick (counted in accelerometer_rejected()).
+  const Vector& update(const Eigen::Ref<const Eigen::Vector4d>& quat,
+                       const Eigen::Ref<const Eigen::Vector3d>& gyro,
+                       const Eigen::Ref<const Eigen::Vector3d>& accelerometer,
+                       const Eigen::Ref<const Vector>& q, const Eigen::Ref<const Vector>& dq,
+                       const Eigen::Ref<const Vector>& tau_measured);
+  /// [m/s^2] Readings beyond this (20 g) are taken for sensor faults.
+  static constexpr double kMaxSpecificForce = 200.0;
+  /// Accelerometer readings not used (non-finite or beyond kMaxSpecificForce) since construction.
+  long accelerometer_rejected() const { return accel_rejected_; }
 
   // --- commands ---
   void set_command(const LocomotionCommand& command);  ///< checks finiteness and ranges
@@ -167,6 +179,9 @@ class LocomotionController : private LegTransitionHandler {
   void write_log(Eigen::Ref<Vector> row) const;
 
  private:
+  const Vector& tick(const Eigen::Ref<const Eigen::Vector4d>& quat, const Eigen::Ref<const Eigen::Vector3d>& gyro,
+                     const Eigen::Ref<const Vector>& q, const Eigen::Ref<const Vector>& dq,
+                     const Eigen::Ref<const Vector>& tau_measured);
   // The blocks of Fig. 3, called in this order by update().
   void read_sensors(const Eigen::Ref<const Eigen::Vector4d>& quat,
                     const Eigen::Ref<const Eigen::Vector3d>& gyro, const Eigen::Ref<const Vector>& q,
@@ -242,6 +257,9 @@ class LocomotionController : private LegTransitionHandler {
   Supervisor supervisor_;
   SafetyReason safety_reason_ = SafetyReason::None;
   double safety_time_ = 0.0;
+  Eigen::Vector3d accel_ = Eigen::Vector3d::Zero();  ///< this tick's accelerometer [m/s^2], B
+  bool accel_valid_ = false;                          ///< accel_ was read and usable this tick
+  long accel_rejected_ = 0;
   // Sensors (screened) and output.
   Vector q_, dq_, tau_meas_, tau_, tau_limit_, kp_, kd_;
   int saturated_ = 0;

@@ -137,6 +137,12 @@ struct LocomotionParameters {
   /// The feedback acts on the velocity error minus its low-passed mean, of this time constant [s].
   double foothold_feedback_time = 1.0;
   double velocity_filter_time = 0.02;  ///< the odometry's low-pass time constant [s]
+  /// The base velocity estimate fuses the IMU's accelerometer (the update() that takes it) with
+  /// the odometry, a complementary filter of time constant velocity_fusion_time [s] in place of
+  /// the odometry's low-pass (estimation/base_velocity.hpp). Ticks without an accelerometer
+  /// reading (the update() without it, or a bad value) use the odometry alone.
+  bool velocity_accelerometer = false;
+  double velocity_fusion_time = 0.1;  ///< [s] the fused estimate's correction toward the odometry
   /// Feet whose odometry disagrees by more than this [m/s] are outliers (slipping, or not
   /// really down): the odometry takes the consensus (estimation/base_velocity.hpp).
   double velocity_consensus_gate = 0.3;

@@ -1,6 +1,7 @@
-// The base's linear velocity from leg odometry: joint encoders and the gyro only (no position,
-// no external sensing). Not in the paper, which has no velocity estimate; the foothold feedback
-// (LocomotionParameters.foothold_feedback_gain) is its user.
+// The base's linear velocity from leg odometry: joint encoders and the gyro (no position, no
+// external sensing), optionally fused with the IMU's accelerometer. Not in the paper, which has
+// no velocity estimate; the foothold feedback (LocomotionParameters.foothold_feedback_gain) and
+// the push release of the torque limits are its users.
 #pragma once
 
 #include <vector>
@@ -18,6 +19,13 @@ namespace legato {
 /// - two that disagree by more than `gate`: the one closer to the last estimate;
 /// then low-passed. A foot whose v_i is more than `gate` from the consensus is flagged as
 /// slipping. The estimate holds while no foot is in stance.
+///
+/// With the accelerometer (update_fused): a complementary filter. The estimate is predicted by
+/// integrating the base's acceleration, R a + g (a the specific force the IMU measures, in B),
+/// and corrected toward the odometry's consensus with time constant `fusion_time`: the
+/// accelerometer carries what changes faster than that (a push, a drop, feet that all slip),
+/// the odometry what is slower (the accelerometer's bias). With no foot in stance it integrates
+/// alone. Two disagreeing feet are then told apart by the prediction.
 class BaseVelocityEstimator {
  public:
   explicit BaseVelocityEstimator(int n_feet = 4);
@@ -25,6 +33,11 @@ class BaseVelocityEstimator {
   /// [m/s] the disagreement beyond which a foot is an outlier.
   void update(const RobotModel& model, const std::vector<bool>& stance, const std::vector<bool>& contact,
               double dt, double filter_time, double gate);
+  /// The same fused with the accelerometer: specific force [m/s^2] in B (at rest: +g up),
+  /// gravity_world [m/s^2] in W (0, 0, -g), fusion_time [s] the odometry's correction time.
+  void update_fused(const RobotModel& model, const std::vector<bool>& stance, const std::vector<bool>& contact,
+                    const Eigen::Vector3d& specific_force, const Eigen::Vector3d& gravity_world, double dt,
+                    double fusion_time, double gate);
   /// Forgets the estimate (zero, as at rest): a stand-up.
   void reset();
   const Eigen::Vector3d& velocity_world() const { return filtered_; }  ///< [m/s], in W
@@ -34,6 +47,10 @@ class BaseVelocityEstimator {
   bool slipping(int foot) const { return slipping_[foot] != 0; }
 
  private:
+  /// The consensus of the stance feet into raw_ (relative to `reference` for the tie-break and
+  /// the slip flags); the feet it was taken over, 0 if none.
+  int consensus(const RobotModel& model, const std::vector<bool>& stance, const std::vector<bool>& contact,
+                const Eigen::Vector3d& reference, double gate);
   std::vector<Eigen::Vector3d> foot_v_;
   std::vector<int> used_;
   std::vector<double> scratch_;
