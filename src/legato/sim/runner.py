@@ -112,12 +112,7 @@ class Simulation:
         else:
             noise = np.zeros((0, 0))
         bias = np.ascontiguousarray(sens.gyro_bias, dtype=float)
-        if sens._accel_noisy:  # Sensors.read's accelerometer noise, bias included, tick by tick
-            z = (sens.accel_rng.normal(0.0, nz.accel_std, (n_ticks, 3)) if nz.accel_std > 0
-                 else np.zeros((n_ticks, 3)))
-            accel_noise = np.ascontiguousarray(sens.accel_bias + z)
-        else:
-            accel_noise = np.zeros((0, 0))
+        accel_noise = sens.accel_noise(n_ticks)
         ring, ring_i = plant._commands, plant._command_i
         k, failure = 0, None
         while k < n_ticks:

@@ -80,7 +80,9 @@ class Sensors:
                  accel_rng: np.random.Generator | None = None):
         self.noise = noise or SensorNoise()
         nz = self.noise
-        self._noisy = any(v > 0 for k, v in dataclasses.asdict(nz).items() if not k.startswith("accel"))
+        # once (read() runs every tick): the noise of the readings other than the accelerometer's
+        self._noisy = any(v > 0 for v in (nz.orientation_std, nz.gyro_std, nz.gyro_bias_std,
+                                          nz.q_std, nz.dq_std, nz.tau_std))
         self.rng = rng
         self.gyro_bias = rng.normal(0.0, nz.gyro_bias_std, 3) if nz.gyro_bias_std > 0 else np.zeros(3)
         self.accel_rng = accel_rng if accel_rng is not None else rng.spawn(1)[0]  # rng's stream untouched
@@ -96,6 +98,15 @@ class Sensors:
         v = self.values
         self.views = (v[0:4], v[4:7], v[7:7 + n], v[7 + n:7 + 2 * n], v[7 + 2 * n:7 + 3 * n])
         self.accel = v[7 + 3 * n:]
+
+    def accel_noise(self, n_ticks: int) -> np.ndarray:
+        """What read() would add to the accelerometer on each of the next n_ticks ticks, bias
+        included, drawn now in read()'s order (the C++ loop's input); (0, 0) when noiseless."""
+        if not self._accel_noisy:
+            return np.zeros((0, 0))
+        nz = self.noise
+        z = self.accel_rng.normal(0.0, nz.accel_std, (n_ticks, 3)) if nz.accel_std > 0 else np.zeros((n_ticks, 3))
+        return np.ascontiguousarray(self.accel_bias + z)
 
     def read(self, sensordata: np.ndarray) -> None:
         quat, gyro, q, dq, tau = self.views
