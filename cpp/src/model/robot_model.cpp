@@ -26,10 +26,10 @@ struct RobotModel::Impl {
   std::unique_ptr<pinocchio::Data> data;
   std::unique_ptr<pinocchio::Data> ref_data;  // for reference_kinematics
   Vector ref_q;
-  Matrix ref_jac6;
   std::vector<std::vector<int>> leg_joints;
   std::vector<Eigen::Vector3d> hips;
   std::vector<pinocchio::FrameIndex> foot_frame_ids;
+  std::vector<std::vector<int>> foot_columns;  // per foot: the velocity indices its chain moves (base included)
   std::vector<std::string> joint_names;
   std::vector<std::string> foot_names;
   Vector lower, upper, effort, velocity;
@@ -75,11 +75,15 @@ static void build_checks(const pinocchio::Model& model, const std::vector<std::s
       }
     }
     impl.foot_frame_ids.push_back(fid);
-    std::vector<int> leg;
+    std::vector<int> leg, columns;
     for (const auto j : model.supports[model.frames[fid].parentJoint]) {
       if (j >= 2) leg.push_back(model.joints[j].idx_v() - 6);
+      if (j >= 1) {
+        for (int k = 0; k < model.joints[j].nv(); ++k) columns.push_back(model.joints[j].idx_v() + k);
+      }
     }
     impl.leg_joints.push_back(leg);
+    impl.foot_columns.push_back(columns);
   }
   for (pinocchio::JointIndex j = 2; j < static_cast<pinocchio::JointIndex>(model.njoints); ++j) {
     impl.joint_names.push_back(model.names[j]);
@@ -108,7 +112,6 @@ std::shared_ptr<RobotModel> RobotModel::from_urdf_string(const std::string& urdf
   impl->data = std::make_unique<pinocchio::Data>(impl->model);
   impl->ref_data = std::make_unique<pinocchio::Data>(impl->model);
   impl->ref_q = pinocchio::neutral(impl->model);
-  impl->ref_jac6 = Matrix::Zero(6, impl->model.nv);
   pinocchio::forwardKinematics(impl->model, *impl->ref_data, impl->ref_q);
   for (size_t i = 0; i < impl->leg_joints.size(); ++i) {
     const auto& leg = impl->leg_joints[i];
@@ -144,7 +147,6 @@ void RobotModel::allocate() {
   base_rot_jac_ = Matrix::Zero(3, nv);
   foot_pos_world_ = Matrix3X::Zero(3, nf);
   foot_drift_ = Matrix3X::Zero(3, nf);
-  jac6_ = Matrix::Zero(6, nv);
 }
 
 int RobotModel::nq() const { return impl_->model.nq; }
@@ -262,19 +264,24 @@ void RobotModel::update_unchecked(const Eigen::Ref<const Eigen::Vector4d>& quat,
   const double c = std::cos(yaw_), s = std::sin(yaw_);
   R_wh_ << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
 
+  // Foot Jacobians (LOCAL_WORLD_ALIGNED, linear part) from the CRBA's data.J, whose column c is
+  // the spatial motion in W (at W's origin) of a unit velocity c: at the foot p, v = v_O + w x p.
+  // Only the columns of the foot's own chain are written: the others were zeroed at allocation
+  // and stay zero (Pinocchio's getFrameJacobian would zero and translate a 6 x nv block per foot).
   for (int i = 0; i < n_feet(); ++i) {
     const auto fid = impl_->foot_frame_ids[i];
-    foot_pos_world_.col(i) = pinocchio::updateFramePlacement(model, data, fid).translation();
-    jac6_.setZero();
-    pinocchio::getFrameJacobian(model, data, fid, pinocchio::LOCAL_WORLD_ALIGNED, jac6_);
-    foot_jac_.middleRows(3 * i, 3) = jac6_.topRows<3>();
+    const Eigen::Vector3d p = pinocchio::updateFramePlacement(model, data, fid).translation();
+    foot_pos_world_.col(i) = p;
+    for (const int c : impl_->foot_columns[i]) {
+      const auto Jc = data.J.col(c);
+      foot_jac_.block<3, 1>(3 * i, c) = Jc.head<3>() + Jc.tail<3>().cross(p);
+    }
     foot_drift_.col(i) =
         pinocchio::getFrameClassicalAcceleration(model, data, fid, pinocchio::LOCAL_WORLD_ALIGNED)
             .linear();
   }
-  jac6_.setZero();
-  pinocchio::getJointJacobian(model, data, 1, pinocchio::LOCAL_WORLD_ALIGNED, jac6_);
-  base_rot_jac_ = jac6_.bottomRows<3>();
+  // The base's angular velocity in W moves with the free flyer's columns only.
+  base_rot_jac_.leftCols<6>() = data.J.block<3, 6>(3, 0);
   base_rot_drift_ = pinocchio::getAcceleration(model, data, 1, pinocchio::LOCAL_WORLD_ALIGNED).angular();
 
   M_.triangularView<Eigen::Upper>() = data.M.triangularView<Eigen::Upper>();
@@ -339,12 +346,13 @@ void RobotModel::reference_kinematics(const Eigen::Ref<const Vector>& q_joints,
   leg_jacobians.setZero();
   for (int i = 0; i < n_feet(); ++i) {
     const auto fid = impl_->foot_frame_ids[i];
-    feet_base.col(i) = pinocchio::updateFramePlacement(model, data, fid).translation();
-    impl_->ref_jac6.setZero();
-    pinocchio::getFrameJacobian(model, data, fid, pinocchio::LOCAL_WORLD_ALIGNED, impl_->ref_jac6);
+    const Eigen::Vector3d p = pinocchio::updateFramePlacement(model, data, fid).translation();
+    feet_base.col(i) = p;
+    // As in update_unchecked: column c of data.J (W, at W's origin) moved to the foot.
     const auto& leg = impl_->leg_joints[i];
     for (size_t k = 0; k < leg.size() && static_cast<Eigen::Index>(k) < leg_jacobians.cols(); ++k) {
-      leg_jacobians.block<3, 1>(3 * i, k) = impl_->ref_jac6.block<3, 1>(0, 6 + leg[k]);
+      const auto Jc = data.J.col(6 + leg[k]);
+      leg_jacobians.block<3, 1>(3 * i, k) = Jc.head<3>() + Jc.tail<3>().cross(p);
     }
   }
 }

@@ -27,24 +27,16 @@ HierarchicalQp::HierarchicalQp(const VariableLayout& layout, Stack stack, const 
     if (c->type() == Constraint::Type::Equality) n_eq_c_ += c->rows();
     if (c->type() == Constraint::Type::Inequality) n_in_ += c->rows();
   }
-  reg_.resize(nx);
-  reg_.head(layout_.nv).setConstant(s.regularization);
-  reg_.tail(nx - layout_.nv).setConstant(s.force_regularization);
-  eq_C_ = Matrix::Zero(n_eq_c_, nx);
-  eq_d_ = Vector::Zero(n_eq_c_);
-  in_C_ = Matrix::Zero(n_in_, nx);
-  in_l_ = Vector::Zero(n_in_);
-  in_u_ = Vector::Zero(n_in_);
-  lb_ = Vector::Zero(nx);
-  ub_ = Vector::Zero(nx);
+  Vector reg(nx);  // Eq. 13's regularization, the same at every tick
+  reg.head(layout_.nv).setConstant(s.regularization);
+  reg.tail(nx - layout_.nv).setConstant(s.force_regularization);
   int prior_rows = 0;
   for (int k = 0; k < stack_.n_levels(); ++k) {
     const int rows = stack_.levels[k].rows();
     level_rows_.push_back(rows);
-    Aw_.emplace_back(Matrix::Zero(rows, nx));
-    bw_.emplace_back(Vector::Zero(rows));
     problems_.emplace_back(nx, n_eq_c_ + prior_rows, n_in_, rows);
     problems_.back().has_least_squares = true;
+    problems_.back().reg = reg;
     hessian_formed_.push_back(0);
     backends_.push_back(make_qp_backend(s.backend, nx, n_eq_c_ + prior_rows, n_in_, s.qp));
     results_.emplace_back();
@@ -77,36 +69,39 @@ void HierarchicalQp::set_backend(int k, std::unique_ptr<QpBackend> backend) {
 }
 
 void HierarchicalQp::build_common() {
+  // The constraints, into level 0's QP (the first n_eq_c_ rows of A are the constraints').
+  QpProblem& p0 = problems_[0];
   int eq = 0, in = 0;
-  lb_.setConstant(-kNoBound);
-  ub_.setConstant(kNoBound);
+  p0.lb.setConstant(-kNoBound);
+  p0.ub.setConstant(kNoBound);
   for (const auto& c : stack_.constraints) {
     const int r = c->rows();
     switch (c->type()) {
       case Constraint::Type::Equality:
-        eq_C_.middleRows(eq, r) = c->C();
-        eq_d_.segment(eq, r) = c->lower();
+        p0.A.middleRows(eq, r) = c->C();
+        p0.b.segment(eq, r) = c->lower();
         eq += r;
         break;
       case Constraint::Type::Inequality:
-        in_C_.middleRows(in, r) = c->C();
-        in_l_.segment(in, r) = c->lower().cwiseMax(-kNoBound);
-        in_u_.segment(in, r) = c->upper().cwiseMin(kNoBound);
+        p0.C.middleRows(in, r) = c->C();
+        p0.l.segment(in, r) = c->lower().cwiseMax(-kNoBound);
+        p0.u.segment(in, r) = c->upper().cwiseMin(kNoBound);
         in += r;
         break;
       case Constraint::Type::Bounds:
-        lb_ = lb_.cwiseMax(c->lower());
-        ub_ = ub_.cwiseMin(c->upper());
+        p0.lb = p0.lb.cwiseMax(c->lower());
+        p0.ub = p0.ub.cwiseMin(c->upper());
         break;
     }
   }
-  // Weighted task rows of every level: S A, S b, times the square root of each term's scale.
+  // Weighted task rows of every level, into its least-squares form: S A, S b, times the square
+  // root of each term's scale.
   for (int k = 0; k < stack_.n_levels(); ++k) {
     int row = 0;
     for (const auto& term : stack_.levels[k].terms) {
       const int r = term.task->rows();
-      auto A = Aw_[k].middleRows(row, r);
-      auto b = bw_[k].segment(row, r);
+      auto A = problems_[k].F.middleRows(row, r);
+      auto b = problems_[k].f.segment(row, r);
       term.task->write_weighted(A, b);
       if (term.scale != 1.0) {
         const double s = std::sqrt(term.scale);
@@ -129,31 +124,30 @@ const QpProblem& HierarchicalQp::problem(int k) const {
 
 void HierarchicalQp::build_level(int k) {
   QpProblem& p = problems_[k];
-  // Cost ||A x - b||^2 + x^T diag(reg) x, in least-squares form; H and g only when the
-  // back-end reads them.
-  p.F = Aw_[k];
-  p.f = bw_[k];
-  p.reg = reg_;
+  // Cost ||A x - b||^2 + x^T diag(reg) x, in least-squares form (written by build_common); H
+  // and g only when the back-end reads them.
   if (backends_[k]->needs_hessian()) {
     p.form_hessian();
     hessian_formed_[k] = 1;
   } else {
     hessian_formed_[k] = 0;
   }
-  p.A.topRows(n_eq_c_) = eq_C_;
-  p.b.head(n_eq_c_) = eq_d_;
+  if (k == 0) return;  // its constraints are in place
+  const QpProblem& p0 = problems_[0];
+  p.A.topRows(n_eq_c_) = p0.A;
+  p.b.head(n_eq_c_) = p0.b;
   int row = n_eq_c_;
   for (int j = 0; j < k; ++j) {  // Eq. 13: A_j x = A_j x*_j
     const int r = level_rows_[j];
-    p.A.middleRows(row, r) = Aw_[j];
-    p.b.segment(row, r).noalias() = Aw_[j] * solutions_[j];
+    p.A.middleRows(row, r) = problems_[j].F;
+    p.b.segment(row, r).noalias() = problems_[j].F * solutions_[j];
     row += r;
   }
-  p.C = in_C_;
-  p.l = in_l_;
-  p.u = in_u_;
-  p.lb = lb_;
-  p.ub = ub_;
+  p.C = p0.C;
+  p.l = p0.l;
+  p.u = p0.u;
+  p.lb = p0.lb;
+  p.ub = p0.ub;
 }
 
 int HierarchicalQp::solve(Eigen::Ref<Vector> x) {
@@ -164,7 +158,7 @@ int HierarchicalQp::solve(Eigen::Ref<Vector> x) {
   build_us_ += us_since(t0);
   int solved = 0;
   bool crossed = false;
-  for (int i = 0; i < layout_.nx(); ++i) crossed = crossed || lb_[i] > ub_[i];
+  for (int i = 0; i < layout_.nx(); ++i) crossed = crossed || problems_[0].lb[i] > problems_[0].ub[i];
   for (int k = 0; k < stack_.n_levels(); ++k) {
     LevelResult& r = results_[k];
     if (solved < k || crossed) {  // a higher level failed: this one is not run
@@ -183,8 +177,8 @@ int HierarchicalQp::solve(Eigen::Ref<Vector> x) {
     solve_us_ += us_since(t0);
     r.iterations = finite ? backends_[k]->iterations() : 0;
     if (r.status != QpStatus::Solved) continue;
-    residuals_[k].noalias() = Aw_[k] * solutions_[k];
-    residuals_[k] -= bw_[k];
+    residuals_[k].noalias() = problems_[k].F * solutions_[k];
+    residuals_[k] -= problems_[k].f;
     r.cost = residuals_[k].squaredNorm();
     solved = k + 1;
   }

@@ -53,14 +53,26 @@ void Task::set_weight_matrix(const Eigen::Ref<const Matrix>& W) {
   s_diag_ = W.diagonal().cwiseMax(0.0).cwiseSqrt();
 }
 
-void Task::write_weighted(Eigen::Ref<Matrix> A_out, Eigen::Ref<Vector> b_out) const {
-  if (diagonal_) {
-    A_out = s_diag_.asDiagonal() * A_;
-    b_out = s_diag_.cwiseProduct(b_);
+namespace {
+template <typename Out>
+void write_weighted_rows(bool diagonal, const Vector& s_diag, const Matrix& S, const Matrix& A, const Vector& b,
+                         Out& A_out, Eigen::Ref<Vector>& b_out) {
+  if (diagonal) {
+    A_out = s_diag.asDiagonal() * A;
+    b_out = s_diag.cwiseProduct(b);
   } else {
-    A_out.noalias() = S_ * A_;
-    b_out.noalias() = S_ * b_;
+    A_out.noalias() = S * A;
+    b_out.noalias() = S * b;
   }
+}
+}  // namespace
+
+void Task::write_weighted(Eigen::Ref<Matrix> A_out, Eigen::Ref<Vector> b_out) const {
+  write_weighted_rows(diagonal_, s_diag_, S_, A_, b_, A_out, b_out);
+}
+
+void Task::write_weighted(Eigen::Ref<RowMatrix> A_out, Eigen::Ref<Vector> b_out) const {
+  write_weighted_rows(diagonal_, s_diag_, S_, A_, b_, A_out, b_out);
 }
 
 double Task::cost(const Eigen::Ref<const Vector>& x) const {

@@ -157,7 +157,6 @@ class RobotModel {
   Eigen::Vector3d base_rot_drift_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3d R_wb_ = Eigen::Matrix3d::Identity(), R_wh_ = Eigen::Matrix3d::Identity();
   double yaw_ = 0.0;
-  Matrix jac6_;  // scratch 6 x nv
 };
 
 }  // namespace legato

@@ -66,12 +66,9 @@ class HierarchicalQp {
   HqpSettings settings_;
   int n_eq_c_ = 0, n_in_ = 0;
   std::vector<int> level_rows_;
-  std::vector<Matrix> Aw_;  // weighted task rows of each level
-  std::vector<Vector> bw_;
-  Vector reg_;
-  // Parts shared by every level, rebuilt each tick.
-  Matrix eq_C_, in_C_;
-  Vector eq_d_, in_l_, in_u_, lb_, ub_;
+  // Each level's QP. build_common() writes the weighted task rows of level k into its own F and
+  // f, and the constraints shared by every level into level 0's A, b, C, l, u, lb and ub, in
+  // place; build_level(k > 0) copies those and stacks the levels above (Eq. 13).
   mutable std::vector<QpProblem> problems_;
   mutable std::vector<char> hessian_formed_;
   std::vector<std::unique_ptr<QpBackend>> backends_;

@@ -39,6 +39,8 @@ class Task {
 
   /// Writes S A and S b into the given blocks (rows() x nx, rows()).
   void write_weighted(Eigen::Ref<Matrix> A_out, Eigen::Ref<Vector> b_out) const;
+  /// Same, into row-major rows (a QP's least-squares rows, written in place).
+  void write_weighted(Eigen::Ref<RowMatrix> A_out, Eigen::Ref<Vector> b_out) const;
   /// ||A x - b||^2_W at the last update.
   double cost(const Eigen::Ref<const Vector>& x) const;
 
