@@ -41,6 +41,13 @@ struct RobotModel::Impl {
 RobotModel::RobotModel(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) { allocate(); }
 RobotModel::~RobotModel() = default;
 
+// Column c of Pinocchio's data.J is the spatial motion, in W at W's origin, of a unit velocity c;
+// at the point p that is the linear velocity v_O + w x p (a LOCAL_WORLD_ALIGNED Jacobian's column).
+static Eigen::Vector3d linear_column_at(const pinocchio::Data& data, int c, const Eigen::Vector3d& p) {
+  const auto Jc = data.J.col(c);
+  return Jc.head<3>() + Jc.tail<3>().cross(p);
+}
+
 static void build_checks(const pinocchio::Model& model, const std::vector<std::string>& feet,
                          RobotModel::Impl& impl) {
   if (model.njoints < 2 || model.joints[1].shortname() != "JointModelFreeFlyer") {
@@ -264,18 +271,13 @@ void RobotModel::update_unchecked(const Eigen::Ref<const Eigen::Vector4d>& quat,
   const double c = std::cos(yaw_), s = std::sin(yaw_);
   R_wh_ << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
 
-  // Foot Jacobians (LOCAL_WORLD_ALIGNED, linear part) from the CRBA's data.J, whose column c is
-  // the spatial motion in W (at W's origin) of a unit velocity c: at the foot p, v = v_O + w x p.
-  // Only the columns of the foot's own chain are written: the others were zeroed at allocation
+  // Foot Jacobians (LOCAL_WORLD_ALIGNED, linear part) from the CRBA's data.J. Only the columns of the foot's own chain are written: the others were zeroed at allocation
   // and stay zero (Pinocchio's getFrameJacobian would zero and translate a 6 x nv block per foot).
   for (int i = 0; i < n_feet(); ++i) {
     const auto fid = impl_->foot_frame_ids[i];
     const Eigen::Vector3d p = pinocchio::updateFramePlacement(model, data, fid).translation();
     foot_pos_world_.col(i) = p;
-    for (const int c : impl_->foot_columns[i]) {
-      const auto Jc = data.J.col(c);
-      foot_jac_.block<3, 1>(3 * i, c) = Jc.head<3>() + Jc.tail<3>().cross(p);
-    }
+    for (const int c : impl_->foot_columns[i]) foot_jac_.block<3, 1>(3 * i, c) = linear_column_at(data, c, p);
     foot_drift_.col(i) =
         pinocchio::getFrameClassicalAcceleration(model, data, fid, pinocchio::LOCAL_WORLD_ALIGNED)
             .linear();
@@ -348,11 +350,9 @@ void RobotModel::reference_kinematics(const Eigen::Ref<const Vector>& q_joints,
     const auto fid = impl_->foot_frame_ids[i];
     const Eigen::Vector3d p = pinocchio::updateFramePlacement(model, data, fid).translation();
     feet_base.col(i) = p;
-    // As in update_unchecked: column c of data.J (W, at W's origin) moved to the foot.
     const auto& leg = impl_->leg_joints[i];
     for (size_t k = 0; k < leg.size() && static_cast<Eigen::Index>(k) < leg_jacobians.cols(); ++k) {
-      const auto Jc = data.J.col(6 + leg[k]);
-      leg_jacobians.block<3, 1>(3 * i, k) = Jc.head<3>() + Jc.tail<3>().cross(p);
+      leg_jacobians.block<3, 1>(3 * i, k) = linear_column_at(data, 6 + leg[k], p);
     }
   }
 }
