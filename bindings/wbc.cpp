@@ -75,6 +75,8 @@ void bind_wbc(nb::module_& m) {
   // ---- contacts
   nb::class_<ContactParameters>(m, "ContactParameters")
       .def_ro("friction", &ContactParameters::friction)
+      .def_ro("friction_margin", &ContactParameters::friction_margin)
+      .def_prop_ro("effective_friction", &ContactParameters::effective_friction)
       .def_ro("normal", &ContactParameters::normal)
       .def_ro("force_min", &ContactParameters::force_min)
       .def_ro("force_max", &ContactParameters::force_max);
@@ -85,6 +87,7 @@ void bind_wbc(nb::module_& m) {
       .def("in_stance", &ContactSet::in_stance, "foot"_a)
       .def_prop_ro("n_stance", &ContactSet::n_stance)
       .def("set_friction", &ContactSet::set_friction, "foot"_a, "mu"_a)
+      .def("set_friction_margin", &ContactSet::set_friction_margin, "foot"_a, "angle"_a)
       .def("set_normal", &ContactSet::set_normal, "foot"_a, "normal_world"_a)
       .def("set_force_bounds", &ContactSet::set_force_bounds, "foot"_a, "force_min"_a, "force_max"_a)
       .def("set_normal_force_limit", &ContactSet::set_normal_force_limit, "foot"_a, "value"_a)

@@ -13,10 +13,11 @@ from legato.sim.terrain import Terrain
 def test_the_trunk_follows_a_fraction_of_the_terrain():
     """terrain_orientation_fraction: the pitch reference is that fraction of the terrain estimate's
     pitch (the log's own columns); HyQ ships 0.25, with which its trot climbs a 20 deg ramp that
-    the trunk parallel to the ground (1.0, Sec. 4.6) fell on."""
+    the trunk parallel to the ground (1.0, Sec. 4.6) fell on. Without the friction margin, which
+    carries both up this run (it did not exist when the fraction was chosen)."""
     runs = {}
     for frac in (0.25, 1.0):
-        ctrl = make_locomotion("hyq", terrain_orientation_fraction=frac)
+        ctrl = make_locomotion("hyq", terrain_orientation_fraction=frac, friction_margin_gain=0.0)
         ctrl.set_parameters(terrain_estimation=True)
         log = Simulation("hyq", ctrl, terrain=Terrain("slope", {"angle": 20.0})).run(20.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)]))
         walking = log.column("controller", "mode") == 3

@@ -244,6 +244,40 @@ def test_friction_cone_holds_when_the_task_asks_for_more():
     assert np.any(np.abs(F[:, 0]) >= k * F[:, 2] - 1e-3)  # the cone is active: the task wanted more
 
 
+def test_friction_margin_narrows_the_cone():
+    """A margin of m rad narrows the cone's half-angle: the QP's forces obey mu' = tan(atan(mu) - m),
+    and the task, which wants more, is held exactly at the narrowed cone's edge."""
+    ctrl = legato.make_controller("hyq", stack="S1")
+    stand(ctrl)
+    layout = legato.VariableLayout.of(ctrl.model)
+    mu, margin = 0.5, 0.15
+    for i in range(4):
+        ctrl.contacts.set_friction(i, mu)
+        ctrl.contacts.set_friction_margin(i, margin)
+    p = ctrl.contacts.parameters(0)
+    assert p.friction == mu and p.friction_margin == margin
+    assert p.effective_friction == pytest.approx(np.tan(np.arctan(mu) - margin), rel=1e-12)
+    push = LinearTask(layout, 4, "push")
+    A = np.zeros((4, layout.nx))
+    for i in range(4):
+        A[i, 18 + 3 * i] = 1.0  # fx of each foot
+    push.set(A, np.full(4, 500.0))
+    t = ctrl.tasks
+    stack = (1e3 * push + t.posture) << t.dynamics << t.friction << t.joint_acceleration << t.force_bounds
+    wbc = legato.WholeBodyController(ctrl.model, ctrl.contacts, stack)
+    assert wbc.compute() in SOLVED
+    F = wbc.contact_forces.reshape(4, 3)
+    k = np.sqrt(0.5) * np.tan(np.arctan(mu) - margin)
+    assert np.all(np.abs(F[:, 0]) <= k * F[:, 2] + 1e-6)
+    assert np.any(np.abs(F[:, 0]) >= k * F[:, 2] - 1e-3)
+    # Setting mu again keeps a margin it still admits; a margin outside [0, atan(mu)) is refused.
+    ctrl.contacts.set_friction(0, 0.4)
+    assert ctrl.contacts.parameters(0).friction_margin == margin
+    for bad in (-0.1, float(np.arctan(0.4)), 2.0, float("nan")):
+        with pytest.raises(legato.errors.InvalidParameterError, match="friction margin must be in"):
+            ctrl.contacts.set_friction_margin(0, bad)
+
+
 def test_normal_force_limit_for_smooth_unloading():
     ctrl = legato.make_controller("hyq", stack="S1")
     ctrl.contacts.set_normal_force_limit(0, 50.0)

@@ -142,6 +142,7 @@ void LocomotionController::enter(LocomotionMode mode) {
   if (mode == LocomotionMode::StandingUp || mode == LocomotionMode::StandingDown) capture_start_ = true;
   if (mode == LocomotionMode::StandingUp) {
     velocity_estimator_.reset();
+    terrain_estimator_.forget_footholds();
     // A stand-up starts with the saturation's limits engaged, until the output has been quiet
     // for torque_limits_saturation_hold: a load unknown to the controller saturates the stand-up
     // from its first ticks, and engaging the limits halfway up fell (ANYmal C, +75 %).
@@ -306,6 +307,10 @@ void LocomotionController::estimate() {
   if (mode_ == LocomotionMode::Standing || mode_ == LocomotionMode::Walking) {
     terrain_estimator_.update(*model_, legs_.stance_flags(), params_.terrain_estimation, params_.dt,
                               params_.terrain_filter_time, params_.terrain_max_inclination);
+    if (params_.friction_margin_gain > 0.0) {
+      terrain_estimator_.update_surprise(*model_, legs_.stance_flags(), velocity_estimator_.raw_world(),
+                                         terrain_roll_pitch(), params_.friction_margin_distance, params_.dt);
+    }
   }
 }
 
@@ -419,6 +424,13 @@ void LocomotionController::set_task_references() {
   // Phase-scheduled postural gains (Sec. 5); swing legs as joint impedances (Appendix A).
   for (int i = 0; i < nf_; ++i) {
     contacts_->set_normal(i, normal);
+    // The friction margin: a cone narrowed by the foot's surprise (the normal is known less well).
+    if (params_.friction_margin_gain > 0.0) {
+      const double cone = std::atan(contacts_->parameters(i).friction);
+      const double margin = std::min(params_.friction_margin_gain * terrain_estimator_.surprise(i),
+                                     std::min(params_.friction_margin_max, 0.9 * cone));
+      contacts_->set_friction_margin(i, margin);
+    }
     const LegState& l = legs_[i];
     const bool swing = l.phase == LegPhase::Swing;
     const auto& leg = model_->leg_joints(i);

@@ -42,6 +42,7 @@ void LocomotionParameters::validate(int n, int n_feet) const {
       {acceleration_filter_time, "LocomotionParameters.acceleration_filter_time"},
       {terrain_filter_time, "LocomotionParameters.terrain_filter_time"},
       {terrain_max_inclination, "LocomotionParameters.terrain_max_inclination"},
+      {friction_margin_distance, "LocomotionParameters.friction_margin_distance"},
       {yaw_tracking_window, "LocomotionParameters.yaw_tracking_window"},
       {safety_max_tilt, "LocomotionParameters.safety_max_tilt"},
       {safety_no_contact_time, "LocomotionParameters.safety_no_contact_time"},
@@ -94,6 +95,8 @@ void LocomotionParameters::validate(int n, int n_feet) const {
                                 std::to_string(torque_limits_saturation));
   }
   detail::check_range(terrain_orientation_fraction, 0.0, 1.0, "LocomotionParameters.terrain_orientation_fraction");
+  detail::check_non_negative(friction_margin_gain, "LocomotionParameters.friction_margin_gain", "");
+  detail::check_range(friction_margin_max, 0.0, 1.5, "LocomotionParameters.friction_margin_max");
   detail::check_non_negative(torque_limits_saturation_hold, "LocomotionParameters.torque_limits_saturation_hold", "s");
   detail::check_non_negative(foothold_feedback_gain, "LocomotionParameters.foothold_feedback_gain", "s");
   detail::check_non_negative(foothold_feedback_max, "LocomotionParameters.foothold_feedback_max", "m");

@@ -161,6 +161,17 @@ struct LocomotionParameters {
   /// The fraction of the estimated inclination the trunk's orientation reference follows (the
   /// swing frame and the friction cones take all of it). 1: parallel to the ground (Sec. 4.6).
   double terrain_orientation_fraction = 1.0;
+  /// The friction margin (not in the paper): each stance foot's cone half-angle narrowed by
+  /// friction_margin_gain x its surprise (estimation/terrain_plane.hpp: how far its ground
+  /// departs from the terrain plane since its last stance, as an angle). Where the ground is
+  /// not where the plane says (a ramp's toe, a block's edge), the cone's normal is not the
+  /// ground's either (README, "Robustness": blind blocks 15 -> 3 of 240 runs fell). 0: off.
+  double friction_margin_gain = 2.0;
+  /// [rad] the largest margin (and never more than 0.9 atan(mu)).
+  double friction_margin_max = 0.3;
+  /// [m] the smallest horizontal run between two stances the surprise's height is divided by
+  /// (a foot that stepped in place).
+  double friction_margin_distance = 0.1;
 
   // --- The supervisor (controller/safety.hpp). A check that trips sends the controller to
   // Damping. The thresholds leave headroom over what 38 normal runs reached (README, "Safety").

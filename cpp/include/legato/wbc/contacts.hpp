@@ -3,12 +3,20 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 namespace legato {
 
 struct ContactParameters {
   double friction = 0.8;  ///< friction coefficient mu [-], > 0
+  /// [rad] the cone's half-angle atan(mu) is narrowed by this, for a normal known less well
+  /// (the controller's friction margin, LocomotionParameters.friction_margin_gain); in [0, atan(mu)).
+  double friction_margin = 0.0;
+  /// The coefficient the cone (Eq. 10) uses: tan(atan(mu) - friction_margin).
+  double effective_friction() const {
+    return friction_margin > 0.0 ? std::tan(std::atan(friction) - friction_margin) : friction;
+  }
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< terrain normal in W, unit
   Eigen::Vector3d force_min = Eigen::Vector3d(-1000.0, -1000.0, 20.0);  ///< stance bounds [N], W
   Eigen::Vector3d force_max = Eigen::Vector3d(1000.0, 1000.0, 1000.0);   ///< stance bounds [N], W
@@ -26,6 +34,9 @@ class ContactSet {
   int n_stance() const;
 
   void set_friction(int foot, double mu);          ///< throws InvalidParameterError if mu <= 0
+  /// The cone narrowed by `angle` [rad] (ContactParameters::friction_margin); throws
+  /// InvalidParameterError unless 0 <= angle < atan(mu).
+  void set_friction_margin(int foot, double angle);
   void set_normal(int foot, const Eigen::Vector3d& normal_world);  ///< normalized; non-zero
   void set_force_bounds(int foot, const Eigen::Vector3d& force_min, const Eigen::Vector3d& force_max);
   /// Time-varying upper bound on the normal force for smooth loading and unloading [N]
