@@ -221,14 +221,9 @@ def test_swing_foot_gets_zero_force():
     assert F[:, 2].sum() > 0.5 * weight
 
 
-def test_friction_cone_holds_when_the_task_asks_for_more():
-    """A linear task demands a large sideways force; the cone caps it at sqrt(2)/2 mu f_n."""
-    ctrl = legato.make_controller("hyq", stack="S1")
-    stand(ctrl)
+def pushed_sideways(ctrl):
+    """The contact forces (4 x 3) of a weighted QP whose linear task asks 500 N of fx at each foot."""
     layout = legato.VariableLayout.of(ctrl.model)
-    mu = 0.3
-    for i in range(4):
-        ctrl.contacts.set_friction(i, mu)
     push = LinearTask(layout, 4, "push")
     A = np.zeros((4, layout.nx))
     for i in range(4):
@@ -238,7 +233,17 @@ def test_friction_cone_holds_when_the_task_asks_for_more():
     stack = (1e3 * push + t.posture) << t.dynamics << t.friction << t.joint_acceleration << t.force_bounds
     wbc = legato.WholeBodyController(ctrl.model, ctrl.contacts, stack)
     assert wbc.compute() in SOLVED
-    F = wbc.contact_forces.reshape(4, 3)
+    return wbc.contact_forces.reshape(4, 3)
+
+
+def test_friction_cone_holds_when_the_task_asks_for_more():
+    """A linear task demands a large sideways force; the cone caps it at sqrt(2)/2 mu f_n."""
+    ctrl = legato.make_controller("hyq", stack="S1")
+    stand(ctrl)
+    mu = 0.3
+    for i in range(4):
+        ctrl.contacts.set_friction(i, mu)
+    F = pushed_sideways(ctrl)
     k = np.sqrt(0.5) * mu
     assert np.all(np.abs(F[:, 0]) <= k * F[:, 2] + 1e-6)
     assert np.any(np.abs(F[:, 0]) >= k * F[:, 2] - 1e-3)  # the cone is active: the task wanted more
@@ -249,7 +254,6 @@ def test_friction_margin_narrows_the_cone():
     and the task, which wants more, is held exactly at the narrowed cone's edge."""
     ctrl = legato.make_controller("hyq", stack="S1")
     stand(ctrl)
-    layout = legato.VariableLayout.of(ctrl.model)
     mu, margin = 0.5, 0.15
     for i in range(4):
         ctrl.contacts.set_friction(i, mu)
@@ -257,16 +261,7 @@ def test_friction_margin_narrows_the_cone():
     p = ctrl.contacts.parameters(0)
     assert p.friction == mu and p.friction_margin == margin
     assert p.effective_friction == pytest.approx(np.tan(np.arctan(mu) - margin), rel=1e-12)
-    push = LinearTask(layout, 4, "push")
-    A = np.zeros((4, layout.nx))
-    for i in range(4):
-        A[i, 18 + 3 * i] = 1.0  # fx of each foot
-    push.set(A, np.full(4, 500.0))
-    t = ctrl.tasks
-    stack = (1e3 * push + t.posture) << t.dynamics << t.friction << t.joint_acceleration << t.force_bounds
-    wbc = legato.WholeBodyController(ctrl.model, ctrl.contacts, stack)
-    assert wbc.compute() in SOLVED
-    F = wbc.contact_forces.reshape(4, 3)
+    F = pushed_sideways(ctrl)
     k = np.sqrt(0.5) * np.tan(np.arctan(mu) - margin)
     assert np.all(np.abs(F[:, 0]) <= k * F[:, 2] + 1e-6)
     assert np.any(np.abs(F[:, 0]) >= k * F[:, 2] - 1e-3)
