@@ -59,3 +59,21 @@ def test_parameters_are_checked():
         with pytest.raises(errors.InvalidParameterError, match=match):
             legato.make_locomotion("hyq", **{key: bad})
     assert legato.make_locomotion("hyq").parameters.friction_margin_gain == 2.0
+
+
+def test_turning_the_margin_off_while_walking_restores_the_papers_cones():
+    seen = {"on": 0.0, "off": []}
+
+    def toggle(sim, k):
+        c = sim.ctrl
+        margins = [c.contacts.parameters(i).friction_margin for i in range(4)]
+        if k < 7000:
+            seen["on"] = max(seen["on"], *margins)
+        elif k == 7000:
+            c.set_parameters(friction_margin_gain=0.0)
+        else:
+            seen["off"].append(max(margins))
+
+    ramp_run(2.0, seed=63, viewer=toggle, duration=5.0)
+    assert seen["on"] > 0.2  # the front feet at the toe
+    assert max(seen["off"]) == 0.0

@@ -310,6 +310,8 @@ void LocomotionController::estimate() {
     if (params_.friction_margin_gain > 0.0) {
       terrain_estimator_.update_surprise(*model_, legs_.stance_flags(), velocity_estimator_.raw_world(),
                                          terrain_roll_pitch(), params_.friction_margin_distance, params_.dt);
+    } else {
+      terrain_estimator_.forget_footholds();  // no stale positions when the margin is turned on again
     }
   }
 }
@@ -430,6 +432,8 @@ void LocomotionController::set_task_references() {
       const double margin = std::min(params_.friction_margin_gain * terrain_estimator_.surprise(i),
                                      std::min(params_.friction_margin_max, 0.9 * cone));
       contacts_->set_friction_margin(i, margin);
+    } else if (margins_set_) {
+      contacts_->set_friction_margin(i, 0.0);  // turned off: the paper's cones
     }
     const LegState& l = legs_[i];
     const bool swing = l.phase == LegPhase::Swing;
@@ -450,6 +454,7 @@ void LocomotionController::set_task_references() {
       contacts_->set_normal_force_limit(i, kInf);
     }
   }
+  margins_set_ = params_.friction_margin_gain > 0.0;
   tasks_.posture->set_gains(kp_, kd_);
   tasks_.posture->set_reference(clik_.q_ref(), clik_.dq_ref());
 

@@ -229,6 +229,7 @@ class LocomotionController : private LegTransitionHandler {
   bool released_ = false;
   bool speed_limited_ = false;    ///< torque_limits_speed reached (the limits engaged)
   bool saturation_limited_ = false;  ///< torque_limits_saturation reached (the limits engaged)
+  bool margins_set_ = false;  ///< the friction margin has narrowed the cones (undone when its gain is 0)
   double saturation_ = 0.0;       ///< low-pass fraction of the ticks with the output at a limit
   double saturation_quiet_ = 0.0; ///< how long saturation_ has stayed below half the threshold [s]
   double twist_speed_ = 0.0;      ///< twist_speed() of the shaped twist, set by locomote() [m/s]
