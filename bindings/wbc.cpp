@@ -76,7 +76,7 @@ void bind_wbc(nb::module_& m) {
   nb::class_<ContactParameters>(m, "ContactParameters")
       .def_ro("friction", &ContactParameters::friction)
       .def_ro("friction_margin", &ContactParameters::friction_margin)
-      .def_prop_ro("effective_friction", &ContactParameters::effective_friction)
+      .def_ro("effective_friction", &ContactParameters::effective_friction)
       .def_ro("normal", &ContactParameters::normal)
       .def_ro("force_min", &ContactParameters::force_min)
       .def_ro("force_max", &ContactParameters::force_max);

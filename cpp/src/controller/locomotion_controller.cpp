@@ -428,7 +428,7 @@ void LocomotionController::set_task_references() {
     contacts_->set_normal(i, normal);
     // The friction margin: a cone narrowed by the foot's surprise (the normal is known less well).
     if (params_.friction_margin_gain > 0.0) {
-      const double cone = std::atan(contacts_->parameters(i).friction);
+      const double cone = contacts_->parameters(i).cone_half_angle;
       const double margin = std::min(params_.friction_margin_gain * terrain_estimator_.surprise(i),
                                      std::min(params_.friction_margin_max, 0.9 * cone));
       contacts_->set_friction_margin(i, margin);

@@ -36,18 +36,22 @@ void ContactSet::set_friction(int foot, double mu) {
     throw InvalidParameterError("friction coefficient must be a finite value > 0, got " +
                                 std::to_string(mu));
   }
-  params_[foot].friction = mu;
-  if (params_[foot].friction_margin >= std::atan(mu)) params_[foot].friction_margin = 0.0;
+  ContactParameters& p = params_[foot];
+  p.friction = mu;
+  p.cone_half_angle = std::atan(mu);
+  if (p.friction_margin >= p.cone_half_angle) p.friction_margin = 0.0;
+  p.effective_friction = p.friction_margin > 0.0 ? std::tan(p.cone_half_angle - p.friction_margin) : mu;
 }
 
 void ContactSet::set_friction_margin(int foot, double angle) {
   check_foot(foot);
-  const double cone = std::atan(params_[foot].friction);
-  if (!(angle >= 0.0 && angle < cone)) {
-    throw InvalidParameterError("friction margin must be in [0, atan(mu) = " + std::to_string(cone) +
+  ContactParameters& p = params_[foot];
+  if (!(angle >= 0.0 && angle < p.cone_half_angle)) {
+    throw InvalidParameterError("friction margin must be in [0, atan(mu) = " + std::to_string(p.cone_half_angle) +
                                 ") rad, got " + std::to_string(angle));
   }
-  params_[foot].friction_margin = angle;
+  p.friction_margin = angle;
+  p.effective_friction = angle > 0.0 ? std::tan(p.cone_half_angle - angle) : p.friction;
 }
 
 void ContactSet::set_normal(int foot, const Eigen::Vector3d& normal) {
@@ -100,7 +104,7 @@ void ContactSet::effective_bounds(int foot, Eigen::Vector3d& lower, Eigen::Vecto
     // the friction cone admits at that load, so the bounds stay consistent with Eq. 10.
     upper.z() = limit;
     lower.z() = std::min(lower.z(), limit);
-    const double t = std::sqrt(0.5) * p.effective_friction() * limit;
+    const double t = std::sqrt(0.5) * p.effective_friction * limit;
     upper.x() = std::min(upper.x(), t);
     upper.y() = std::min(upper.y(), t);
     lower.x() = std::max(lower.x(), -t);

@@ -9,14 +9,14 @@
 namespace legato {
 
 struct ContactParameters {
-  double friction = 0.8;  ///< friction coefficient mu [-], > 0
+  static constexpr double kDefaultFriction = 0.8;
+  double friction = kDefaultFriction;  ///< friction coefficient mu [-], > 0
   /// [rad] the cone's half-angle atan(mu) is narrowed by this, for a normal known less well
   /// (the controller's friction margin, LocomotionParameters.friction_margin_gain); in [0, atan(mu)).
   double friction_margin = 0.0;
-  /// The coefficient the cone (Eq. 10) uses: tan(atan(mu) - friction_margin).
-  double effective_friction() const {
-    return friction_margin > 0.0 ? std::tan(std::atan(friction) - friction_margin) : friction;
-  }
+  /// Derived, kept by ContactSet's setters (computed once per change, not per use):
+  double cone_half_angle = std::atan(kDefaultFriction);  ///< atan(friction) [rad]
+  double effective_friction = kDefaultFriction;  ///< what the cone (Eq. 10) uses: tan(atan(mu) - friction_margin)
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< terrain normal in W, unit
   Eigen::Vector3d force_min = Eigen::Vector3d(-1000.0, -1000.0, 20.0);  ///< stance bounds [N], W
   Eigen::Vector3d force_max = Eigen::Vector3d(1000.0, 1000.0, 1000.0);   ///< stance bounds [N], W

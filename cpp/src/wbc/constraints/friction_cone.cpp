@@ -24,7 +24,7 @@ void FrictionConeConstraint::update(const RobotModel&, const ContactSet& contact
     const auto& p = contacts.parameters(i);
     const Eigen::Vector3d& n = p.normal;
     tangent_basis(n, t1, t2);
-    const double k = half_sqrt2 * p.effective_friction();
+    const double k = half_sqrt2 * p.effective_friction;
     const int r = 5 * i, c = layout().force_offset(i);
     C_.block<1, 3>(r + 0, c) = (t1 - k * n).transpose();
     C_.block<1, 3>(r + 1, c) = (-t1 - k * n).transpose();
