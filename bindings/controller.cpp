@@ -84,6 +84,8 @@ void bind_controller(nb::module_& m) {
       .def_rw("liftoff_min_stance_fraction", &P::liftoff_min_stance_fraction)
       .def_rw("liftoff_support_wait", &P::liftoff_support_wait)
       .def_rw("foothold_feedback_gain", &P::foothold_feedback_gain)
+      .def_rw("swing_stride_end", &P::swing_stride_end)
+      .def_rw("swing_stride_end_slope", &P::swing_stride_end_slope)
       .def_rw("torque_limits_release_error", &P::torque_limits_release_error)
       .def_rw("torque_limits_release_time", &P::torque_limits_release_time)
       .def_rw("torque_limits_speed", &P::torque_limits_speed)

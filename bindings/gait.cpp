@@ -81,12 +81,18 @@ void bind_gait(nb::module_& m) {
   m.def("plan_foothold", &plan_foothold, "velocity"_a, "yaw_rate"_a, "swing_frequency"_a, "hip"_a,
         "virtual_foothold"_a, "foot"_a, "feedback"_a = Eigen::Vector2d::Zero(),
         "Eq. 19 to 25, in the horizontal frame H; `feedback` [m] is added to Delta L_xy (not in the paper).");
-  m.def("swing_trajectory", [](double s, double L, double H, double f, double depth) {
+  m.def("swing_trajectory", [](double s, double L, double H, double f, double depth, double stride_end) {
+          if (!(stride_end > 0.0 && stride_end <= 1.0)) {
+            throw InvalidParameterError("swing_trajectory: stride_end must be in (0, 1], got " +
+                                        std::to_string(stride_end));
+          }
           Eigen::Vector3d x, v;
-          swing_trajectory(s, L, H, f, depth, x, v);
+          swing_trajectory(s, L, H, f, depth, x, v, stride_end);
           return std::make_pair(x, v);
         }, "s"_a, "step_length"_a, "step_height"_a, "swing_frequency"_a, "reach_depth"_a = 0.0,
-        "Eq. 26 and 29 in the swing frame: (position, velocity) at swing phase s = f_sw t.");
+        "stride_end"_a = 1.0,
+        "Eq. 26 and 29 in the swing frame: (position, velocity) at swing phase s = f_sw t; the "
+        "horizontal motion over [0, stride_end] (1: the paper).");
   m.def("swing_frame_rotation", &swing_frame_rotation, "heading_world"_a, "terrain_roll"_a = 0.0,
         "terrain_pitch"_a = 0.0);
 

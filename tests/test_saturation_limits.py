@@ -82,17 +82,18 @@ def test_an_unknown_payload_engages_the_limits_and_walks(stack):
 def test_actuation_delay_engages_the_limits_on_anymal():
     """3 ms between the controller's output and ANYmal C's actuators at 0.5 m/s: clipped, a roll
     oscillation grows until the trot falls; the saturation it causes engages the limits first.
-    Compared without the friction margin, with which this clipped run happens not to fall (the
-    defaults, margin included, must not either)."""
-    falls = {}
+    Compared without the friction margin, with which the clipped trot falls less often (1 of 10
+    noise seeds against 9 of 10; the defaults, margin included, fall on none)."""
     no_margin = {"friction_margin_gain": 0.0}
-    for name, kwargs in (("default", {}), ("no margin", no_margin), ("clipped, no margin", {**OFF, **no_margin})):
-        ctrl = make_locomotion("anymal_c", stack="S1", **kwargs)
-        sim = Simulation("anymal_c", ctrl, seed=3, noise=SensorNoise.realistic(ctrl.model),
-                         plant=PlantOptions(actuation_delay=0.003))
-        log = sim.run(10.0, trot(0.5))
-        falls[name] = log.summary["fell"]
-    assert falls == {"default": False, "no margin": False, "clipped, no margin": True}
+    for seed in (0, 1):
+        falls = {}
+        for name, kwargs in (("default", {}), ("no margin", no_margin), ("clipped, no margin", {**OFF, **no_margin})):
+            ctrl = make_locomotion("anymal_c", stack="S1", **kwargs)
+            sim = Simulation("anymal_c", ctrl, seed=seed, noise=SensorNoise.realistic(ctrl.model),
+                             plant=PlantOptions(actuation_delay=0.003))
+            log = sim.run(10.0, trot(0.5))
+            falls[name] = log.summary["fell"]
+        assert falls == {"default": False, "no margin": False, "clipped, no margin": True}, (seed, falls)
 
 
 def test_bad_saturation_parameters_are_typed_errors():

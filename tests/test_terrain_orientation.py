@@ -13,22 +13,25 @@ from legato.sim.terrain import Terrain
 def test_the_trunk_follows_a_fraction_of_the_terrain():
     """terrain_orientation_fraction: the pitch reference is that fraction of the terrain estimate's
     pitch (the log's own columns); HyQ ships 0.25, with which its trot climbs a 20 deg ramp that
-    the trunk parallel to the ground (1.0, Sec. 4.6) fell on. Without the friction margin, which
-    carries both up this run (it did not exist when the fraction was chosen)."""
+    the trunk parallel to the ground (1.0, Sec. 4.6) fell on. Without the friction margin and
+    with Eq. 26's stride (neither existed when the fraction was chosen); with both, the defaults
+    climb this run 2.6 m up the ramp."""
     runs = {}
-    for frac in (0.25, 1.0):
-        ctrl = make_locomotion("hyq", terrain_orientation_fraction=frac, friction_margin_gain=0.0)
+    paper = {"friction_margin_gain": 0.0, "swing_stride_end": 1.0}
+    for name, kwargs in ((0.25, paper), (1.0, paper), ("default", None)):
+        ctrl = make_locomotion("hyq") if kwargs is None else make_locomotion("hyq", terrain_orientation_fraction=name, **kwargs)
         ctrl.set_parameters(terrain_estimation=True)
         log = Simulation("hyq", ctrl, terrain=Terrain("slope", {"angle": 20.0})).run(20.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)]))
         walking = log.column("controller", "mode") == 3
         pitch_ref = log.column("controller", "pitch_reference")[walking]
         terrain = log.column("controller", "terrain_pitch")[walking]
         assert np.abs(terrain).max() > 0.3  # on the ramp
-        np.testing.assert_allclose(pitch_ref, frac * terrain, atol=1e-12)
-        runs[frac] = (log.summary["fell"], float(log.column("qpos", "base_x")[-1]))
+        np.testing.assert_allclose(pitch_ref, ctrl.parameters.terrain_orientation_fraction * terrain, atol=1e-12)
+        runs[name] = (log.summary["fell"], float(log.column("qpos", "base_x")[-1]))
     assert make_locomotion("hyq").parameters.terrain_orientation_fraction == 0.25
     assert runs[0.25][0] is False and runs[0.25][1] > 1.3, runs  # onto the ramp (its toe is at x = 1 m), slowly
     assert runs[1.0][0] is True, runs
+    assert runs["default"][0] is False and runs["default"][1] > 3.0, runs
     for bad in (-0.1, 1.5, float("nan")):
         with pytest.raises(errors.InvalidParameterError, match="terrain_orientation_fraction"):
             make_locomotion("hyq", terrain_orientation_fraction=bad)

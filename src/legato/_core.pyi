@@ -1021,9 +1021,9 @@ def plan_foothold(velocity: numpy.typing.ArrayLike, yaw_rate: float, swing_frequ
     Eq. 19 to 25, in the horizontal frame H; `feedback` [m] is added to Delta L_xy (not in the paper).
     """
 
-def swing_trajectory(s: float, step_length: float, step_height: float, swing_frequency: float, reach_depth: float = 0.0) -> tuple[Annotated[NDArray[numpy.float64], dict(shape=(3), order='C', writable=False)], Annotated[NDArray[numpy.float64], dict(shape=(3), order='C', writable=False)]]:
+def swing_trajectory(s: float, step_length: float, step_height: float, swing_frequency: float, reach_depth: float = 0.0, stride_end: float = 1.0) -> tuple[Annotated[NDArray[numpy.float64], dict(shape=(3), order='C', writable=False)], Annotated[NDArray[numpy.float64], dict(shape=(3), order='C', writable=False)]]:
     """
-    Eq. 26 and 29 in the swing frame: (position, velocity) at swing phase s = f_sw t.
+    Eq. 26 and 29 in the swing frame: (position, velocity) at swing phase s = f_sw t; the horizontal motion over [0, stride_end] (1: the paper).
     """
 
 def swing_frame_rotation(heading_world: float, terrain_roll: float = 0.0, terrain_pitch: float = 0.0) -> Annotated[NDArray[numpy.float64], dict(shape=(3, 3), order='F')]: ...
@@ -1311,6 +1311,18 @@ class LocomotionParameters:
 
     @foothold_feedback_gain.setter
     def foothold_feedback_gain(self, arg: float, /) -> None: ...
+
+    @property
+    def swing_stride_end(self) -> float: ...
+
+    @swing_stride_end.setter
+    def swing_stride_end(self, arg: float, /) -> None: ...
+
+    @property
+    def swing_stride_end_slope(self) -> float: ...
+
+    @swing_stride_end_slope.setter
+    def swing_stride_end_slope(self, arg: float, /) -> None: ...
 
     @property
     def torque_limits_release_error(self) -> float: ...

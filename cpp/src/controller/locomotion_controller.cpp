@@ -400,6 +400,8 @@ void LocomotionController::plan_swings() {
   sp.reach_depth = params_.reach_depth;
   sp.heading_rate_filter_time = params_.heading_rate_filter_time;
   sp.terrain_roll_pitch = terrain_roll_pitch();
+  sp.stride_end = params_.swing_stride_end;
+  sp.stride_end_slope = params_.swing_stride_end_slope;
   // Raibert's heuristic on the odometry: step ahead of the base by how much faster it moves
   // than commanded, so that a push is caught by the next footholds. Only the error's change is
   // fed back (minus its mean over foothold_feedback_time): a lasting lag (uphill, a slow trot)

@@ -63,10 +63,14 @@ void SwingPlanner::plan(const RobotModel& model, const LegStateMachines& legs,
     // The terrain's roll and pitch are in H; S also carries the step heading: rotate them.
     const double t_roll = p.terrain_roll_pitch.x(), t_pitch = p.terrain_roll_pitch.y();
     const double c = std::cos(fp.heading), sn = std::sin(fp.heading);
-    const Eigen::Matrix3d R_ws =
-        swing_frame_rotation(heading_w, c * t_roll + sn * t_pitch, -sn * t_roll + c * t_pitch);
+    const double step_pitch = -sn * t_roll + c * t_pitch;  // > 0: the ground falls away along the step
+    const Eigen::Matrix3d R_ws = swing_frame_rotation(heading_w, c * t_roll + sn * t_pitch, step_pitch);
+    // Downhill, the stride ends before the swing (swing_trajectory): from half stride_end_slope
+    // on (level ground, its estimate's noise included, keeps Eq. 26), fully from stride_end_slope.
+    const double downhill = std::clamp(2.0 * step_pitch / p.stride_end_slope - 1.0, 0.0, 1.0);
+    const double stride_end = 1.0 - downhill * (1.0 - p.stride_end);
     Eigen::Vector3d xs, vs;
-    swing_trajectory(legs[i].s, fp.length, p.step_height, f_sw, p.reach_depth, xs, vs);  // Eq. 26, 29
+    swing_trajectory(legs[i].s, fp.length, p.step_height, f_sw, p.reach_depth, xs, vs, stride_end);  // Eq. 26, 29
     const Eigen::Vector3d rxs = R_ws * xs;
     foot_ref.col(i) = w.origin + rxs;                                                     // Eq. 27
     foot_vel_ref.col(i) = Eigen::Vector3d(0.0, 0.0, w.heading_rate).cross(rxs) + R_ws * vs;  // Eq. 28

@@ -8,12 +8,17 @@
 namespace legato {
 
 void swing_trajectory(double s, double L, double H, double f, double reach_depth,
-                      Eigen::Vector3d& x, Eigen::Vector3d& v) {
+                      Eigen::Vector3d& x, Eigen::Vector3d& v, double stride_end) {
   const double w = kPi * f;  // d(pi s)/dt
   if (s <= 1.0) {
     const double a = kPi * std::max(s, 0.0);
     x << 0.5 * L * (1.0 - std::cos(a)), 0.0, H * std::sin(a);      // Eq. 26
     v << 0.5 * L * w * std::sin(a), 0.0, H * w * std::cos(a);      // Eq. 29
+    if (stride_end < 1.0) {  // the horizontal half over [0, stride_end], then L_s
+      const double ax = kPi * std::max(s, 0.0) / stride_end;
+      x.x() = s < stride_end ? 0.5 * L * (1.0 - std::cos(ax)) : L;
+      v.x() = s < stride_end ? 0.5 * L * (w / stride_end) * std::sin(ax) : 0.0;
+    }
     return;
   }
   // Reaching (Sec. 3.3): the sine goes on below the lift-off height until contact.

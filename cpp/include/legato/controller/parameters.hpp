@@ -136,6 +136,16 @@ struct LocomotionParameters {
   double foothold_feedback_max = 0.15;  ///< [m], the feedback's largest foothold offset
   /// The feedback acts on the velocity error minus its low-passed mean, of this time constant [s].
   double foothold_feedback_time = 1.0;
+  /// (0..1] Downhill, the swing phase by which the foot's horizontal motion (Eq. 26's x) is
+  /// complete; the rest of the swing only descends (gait/swing_trajectory.hpp; not in the paper,
+  /// which has 1). In full where the terrain estimate falls away along the step by
+  /// swing_stride_end_slope [rad] or more, not at all where it falls by less than half that
+  /// (level ground and its estimate's noise: Eq. 26 exactly) or rises, linearly in between. With Eq. 26 a foot that met the ground early, still moving forward, skidded: down a
+  /// 20 deg ramp ANYmal C's landing front feet slid 7 cm (up to 15) and 13 of 24 runs fell, 2 with
+  /// 0.85 (README, "Robustness"). On level ground it cost ANYmal's walk start with 3 ms of delay
+  /// (3 -> 10 of 48 runs fell), hence downhill only.
+  double swing_stride_end = 0.85;
+  double swing_stride_end_slope = 0.17;  ///< [rad]
   double velocity_filter_time = 0.02;  ///< the odometry's low-pass time constant [s]
   /// The base velocity estimate fuses the IMU's accelerometer (the update() that takes it) with
   /// the odometry, a complementary filter of time constant velocity_fusion_time [s] in place of

@@ -18,6 +18,11 @@ class SwingPlanner {
     double heading_rate_filter_time = 0.02;  ///< low-pass of W_R_S's rate for Eq. 28 [s]
     Eigen::Vector2d terrain_roll_pitch = Eigen::Vector2d::Zero();  ///< in H [rad]
     Eigen::Vector2d foothold_feedback = Eigen::Vector2d::Zero();   ///< added to every foothold, H [m]
+    /// The swing phase that ends the horizontal motion (swing_trajectory) where the terrain falls
+    /// away along the step by stride_end_slope [rad] or more; 1 (Eq. 26) where it falls by less
+    /// than half that (or rises), linearly in between.
+    double stride_end = 1.0;
+    double stride_end_slope = 0.17;
   };
 
   /// Hips (the legs' first joints) and virtual footholds (Fig. 6) in the base frame, 3 x n_feet.
