@@ -140,10 +140,11 @@ struct LocomotionParameters {
   /// complete; the rest of the swing only descends (gait/swing_trajectory.hpp; not in the paper,
   /// which has 1). In full where the terrain estimate falls away along the step by
   /// swing_stride_end_slope [rad] or more, not at all where it falls by less than half that
-  /// (level ground and its estimate's noise: Eq. 26 exactly) or rises, linearly in between. With Eq. 26 a foot that met the ground early, still moving forward, skidded: down a
-  /// 20 deg ramp ANYmal C's landing front feet slid 7 cm (up to 15) and 13 of 24 runs fell, 2 with
-  /// 0.85 (README, "Robustness"). On level ground it cost ANYmal's walk start with 3 ms of delay
-  /// (3 -> 10 of 48 runs fell), hence downhill only.
+  /// (level ground and its estimate's noise: Eq. 26 exactly) or rises, linearly in between.
+  /// With Eq. 26 a foot that met the ground early, still moving forward, skidded: down a 20 deg
+  /// ramp ANYmal C's landing front feet slid 7 cm (up to 15) and 13 of 24 runs fell, 3 with 0.85
+  /// (44 and 5 of 84 on seeds not tuned on; README, "The stride's end"). On every swing it cost
+  /// ANYmal's clipped walk start with 3 ms of delay (3 -> 10 of 48 runs fell), hence downhill only.
   double swing_stride_end = 0.85;
   double swing_stride_end_slope = 0.17;  ///< [rad]
   double velocity_filter_time = 0.02;  ///< the odometry's low-pass time constant [s]
