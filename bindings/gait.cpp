@@ -82,10 +82,7 @@ void bind_gait(nb::module_& m) {
         "virtual_foothold"_a, "foot"_a, "feedback"_a = Eigen::Vector2d::Zero(),
         "Eq. 19 to 25, in the horizontal frame H; `feedback` [m] is added to Delta L_xy (not in the paper).");
   m.def("swing_trajectory", [](double s, double L, double H, double f, double depth, double stride_end) {
-          if (!(stride_end > 0.0 && stride_end <= 1.0)) {
-            throw InvalidParameterError("swing_trajectory: stride_end must be in (0, 1], got " +
-                                        std::to_string(stride_end));
-          }
+          detail::check_fraction(stride_end, "swing_trajectory: stride_end");
           Eigen::Vector3d x, v;
           swing_trajectory(s, L, H, f, depth, x, v, stride_end);
           return std::make_pair(x, v);

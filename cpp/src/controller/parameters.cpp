@@ -98,10 +98,7 @@ void LocomotionParameters::validate(int n, int n_feet) const {
   detail::check_non_negative(friction_margin_gain, "LocomotionParameters.friction_margin_gain", "");
   detail::check_range(friction_margin_max, 0.0, 1.5, "LocomotionParameters.friction_margin_max");
   detail::check_non_negative(torque_limits_saturation_hold, "LocomotionParameters.torque_limits_saturation_hold", "s");
-  if (!(swing_stride_end > 0.0 && swing_stride_end <= 1.0)) {
-    throw InvalidParameterError("LocomotionParameters.swing_stride_end must be in (0, 1], got " +
-                                std::to_string(swing_stride_end));
-  }
+  detail::check_fraction(swing_stride_end, "LocomotionParameters.swing_stride_end");
   detail::check_positive(swing_stride_end_slope, "LocomotionParameters.swing_stride_end_slope");
   detail::check_non_negative(foothold_feedback_gain, "LocomotionParameters.foothold_feedback_gain", "s");
   detail::check_non_negative(foothold_feedback_max, "LocomotionParameters.foothold_feedback_max", "m");

@@ -101,4 +101,11 @@ inline void check_range(double value, double lo, double hi, const char* what) {
   }
 }
 
+/// A value in (0, 1].
+inline void check_fraction(double value, const char* what) {
+  if (!(value > 0.0 && value <= 1.0)) {
+    throw InvalidParameterError(std::string(what) + " must be in (0, 1], got " + std::to_string(value));
+  }
+}
+
 }  // namespace legato::detail
