@@ -92,6 +92,7 @@ void bind_controller(nb::module_& m) {
       .def_rw("torque_limits_saturation", &P::torque_limits_saturation)
       .def_rw("torque_limits_saturation_time", &P::torque_limits_saturation_time)
       .def_rw("torque_limits_saturation_hold", &P::torque_limits_saturation_hold)
+      .def_rw("torque_limits_walk_start", &P::torque_limits_walk_start)
       .def_rw("velocity_accelerometer", &P::velocity_accelerometer)
       .def_rw("velocity_fusion_time", &P::velocity_fusion_time)
       .def_rw("max_command_lateral_speed", &P::max_command_lateral_speed)

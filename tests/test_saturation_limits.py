@@ -96,6 +96,38 @@ def test_actuation_delay_engages_the_limits_on_anymal():
         assert falls == {"default": False, "no margin": False, "clipped, no margin": True}, (seed, falls)
 
 
+def test_a_walk_start_engages_the_limits_when_asked():
+    """torque_limits_walk_start (off by default): the limits, released while the robot stood,
+    are engaged from the walk's first tick, as at the stand-up; without it the trot starts clipped."""
+    for robot, kwargs, expected in (("anymal_c", {"torque_limits_walk_start": True}, True),
+                                    ("anymal_c", {}, False), ("hyq", {"torque_limits_walk_start": True}, True)):
+        ctrl = make_locomotion(robot, **kwargs)
+        assert ctrl.parameters.torque_limits_walk_start is expected
+        log = Simulation(robot, ctrl).run(3.0, trot(0.3))
+        assert not log.summary["fell"]
+        engaged = log.column("controller", "torque_limits_engaged").astype(bool)
+        mode = log.column("controller", "mode").astype(int)
+        first = np.flatnonzero(mode == 3)[0]
+        assert mode[first - 1] == 2 and not engaged[first - 100:first].any(), robot  # released, standing
+        assert engaged[first] == expected, (robot, kwargs)
+
+
+@pytest.mark.parametrize("seed, vx", [(130, 0.3), (133, 0.5)])
+def test_the_engaged_walk_start_carries_anymal_through_actuation_delay(seed, vx):
+    """3 ms of actuation delay, realistic noise, S3 (seeds no other file uses): with the walk start
+    clipped these runs roll over within 2.2 s of it, before the saturation filter has risen (13 of
+    168 such walk starts fell, 0.3 to 0.7 m/s); with the limits engaged from the first stride they
+    walk (0 of 168; README, Robustness)."""
+    falls = {}
+    for walk_start in (True, False):
+        ctrl = make_locomotion("anymal_c", stack="S3", torque_limits_walk_start=walk_start)
+        sim = Simulation("anymal_c", ctrl, seed=seed, noise=SensorNoise.realistic(ctrl.model),
+                         plant=PlantOptions(actuation_delay=0.003))
+        log = sim.run(6.0, trot(vx))
+        falls[walk_start] = log.summary["fell"]
+    assert falls == {True: False, False: True}
+
+
 def test_bad_saturation_parameters_are_typed_errors():
     for name, value in (("torque_limits_saturation", 1.0), ("torque_limits_saturation", -0.1),
                         ("torque_limits_saturation", float("nan")), ("torque_limits_saturation_time", 0.0),

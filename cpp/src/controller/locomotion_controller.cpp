@@ -151,7 +151,16 @@ void LocomotionController::enter(LocomotionMode mode) {
       saturation_quiet_ = 0.0;
     }
   }
-  if (mode == LocomotionMode::Walking) velocity_error_mean_.setZero();
+  if (mode == LocomotionMode::Walking) {
+    velocity_error_mean_.setZero();
+    // A walk start engages the saturation's limits, as a stand-up does (released after
+    // torque_limits_saturation_hold of quiet): with actuation delay the first clipped strides
+    // grow a roll oscillation before the saturation filter has risen.
+    if (params_.torque_limits_saturation > 0.0 && params_.torque_limits_walk_start) {
+      saturation_limited_ = true;
+      saturation_quiet_ = 0.0;
+    }
+  }
 }
 
 void LocomotionController::stand_up() {

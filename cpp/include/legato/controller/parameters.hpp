@@ -115,6 +115,13 @@ struct LocomotionParameters {
   /// [s] How long the saturation must stay below half of torque_limits_saturation before the
   /// limits are released (a loaded robot saturates little while standing, at once when it walks).
   double torque_limits_saturation_hold = 2.0;
+  /// With torque_limits_saturation: a walk start engages the limits, as a stand-up does (released
+  /// after torque_limits_saturation_hold below half the threshold). With actuation delay the
+  /// first clipped strides grow a roll oscillation before the filter rises: ANYmal C with 3 ms,
+  /// 13 of 168 walk starts fell clipped, 0 engaged. An engaged trot meets its limits often enough
+  /// to stay engaged (0.3-0.5 m/s), which costs kicks and slippery floors, so it is off by default
+  /// (README, Robustness, "The walk start").
+  bool torque_limits_walk_start = false;
   /// At touch-down, the landing leg's reference inherits the stance legs' horizontal tracking
   /// error (the base's lag, a planar rigid motion fitted to the stance feet), so a support
   /// exchange does not reset it.
