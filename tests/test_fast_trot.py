@@ -111,3 +111,26 @@ def test_the_lateral_speed_bounds_an_ellipse():
     assert vx == pytest.approx(vy, rel=1e-9)
     assert (vx / a) ** 2 + (vy / b) ** 2 == pytest.approx(1.0, rel=1e-9)
     assert log.summary["command_clamped_ticks"]["twist"] > 0
+
+
+def test_anymal_holds_its_top_speed_for_20_s(tmp_path):
+    """The fast cycle's duty factor 0.6 (ANYmal C's profile): 0.8 m/s trotted backward for 20 s,
+    no noise, S1. With 0.55 (the former profile) the same run falls about 11 s in, its output at
+    an effort limit on more of the ticks (18 of 20 trots of 30 s fell, 0 of 20 with 0.6; README,
+    "The top speed, held")."""
+    import re
+
+    base = (legato.robots._HERE / "anymal_c.toml").read_text()
+    assert re.search(r"^fast_duty_factor = 0.6$", base, flags=re.M)
+    former = tmp_path / "anymal_c.toml"
+    former.write_text(re.sub(r"^fast_duty_factor = .*$", "fast_duty_factor = 0.55", base, flags=re.M))
+    out = {}
+    for name, robot in (("default", "anymal_c"), ("df 0.55", str(former))):
+        sim = Simulation(robot, stack="S1", seed=3)
+        log = sim.run(20.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=-2.0)]))
+        s = log.column("controller", "torque_saturation")
+        out[name] = (log.summary["fell"], log.summary["mean_velocity"]["vx"], float(s[log.t > 6.0].mean()))
+    fell, vx, saturation = out["default"]
+    assert not fell and vx == pytest.approx(-0.8, rel=0.15), out
+    assert out["df 0.55"][0], out  # the former timing falls
+    assert saturation < out["df 0.55"][2], out
