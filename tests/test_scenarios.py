@@ -146,6 +146,12 @@ def test_terrain_geometry():
     Terrain("steps", {"height": 0.07, "run": 0.4, "count": 3, "start": 1.0}).add_to(spec)
     m = spec.compile()
     assert [round(_ray_height(m, 1.0 + 0.4 * i + 0.2, 0.0), 4) for i in range(3)] == [0.07, 0.14, 0.21]
+    stairs = Terrain("steps", {"height": 0.07, "run": 0.4, "count": 3, "start": 1.0})
+    end = stairs.staircase_end()  # where the last step down meets the floor: found by the rays
+    assert _ray_height(m, end - 0.01, 0.0) == pytest.approx(0.07, abs=1e-6)
+    assert _ray_height(m, end + 0.01, 0.0) == 3.0  # nothing there: the ray misses (no floor in this spec)
+    with pytest.raises(errors.InvalidParameterError, match="not 'steps'"):
+        Terrain("blocks").staircase_end()
     spec = mujoco.MjSpec()  # no floor: the rays see the heightfield's hollows too
     Terrain("rough", {"amplitude": 0.05}, seed=3).add_to(spec)
     m = spec.compile()

@@ -80,7 +80,7 @@ CHECKS = {
     "rough": "rough ground +-8 cm, new terrain seeds, trot 0.3 m/s, 15 s",
     "slope": "slopes up (terrain estimation on), trot 0.3 m/s, 20 s",
     "downhill": "slopes down from a raised start pad (terrain estimation on), trot 0.3 m/s, 20 s",
-    "steps": "a staircase of 4 steps up and down, blind (terrain estimation on), trot 0.3 m/s, 20 s",
+    "steps": "a staircase of 4 steps up and down, blind (terrain estimation on), trot 0.3 m/s, 30 s: crossed without a fall",
 }
 
 
@@ -144,6 +144,16 @@ def _walk(robot, stack, seed, duration, points, *, controller=None, noise=None, 
         ctrl.set_parameters(**parameters)
     sim = Simulation(robot, ctrl, seed=seed, noise=noise, terrain=terrain, plant=plant)
     return sim.run(duration, CommandSchedule(points), disturbances=disturbances, log=True)
+
+
+#: [s] of a 0.3 m/s trot over the staircase: time to end past its last step down at 0.2 m/s
+#: (20 s, the former duration, ended with the hind feet still two steps up).
+STAIRS_DURATION = 30.0
+
+
+def crossed_staircase(log, terrain) -> bool:
+    """The base ended 0.6 m past the staircase's last step down (the hind feet on the floor)."""
+    return float(log.column("qpos", "base_x")[-1]) > terrain.staircase_end() + 0.6
 
 
 def _fell(log) -> bool:
@@ -256,8 +266,12 @@ def run_trial(trial: Trial) -> dict:
         rec["ok"] = not _fell(walk(r, st, seed, 15.0, trot, terrain=Terrain(c, params, seed=seed),
                                     parameters=_terrain_params(r)))
     elif c == "steps":
-        rec["ok"] = not _fell(walk(r, st, seed, 20.0, trot, terrain=Terrain("steps", {"height": trial.get("height")}),
-                                    parameters={**_terrain_params(r), "terrain_estimation": True}))
+        terrain = Terrain("steps", {"height": trial.get("height")})
+        log = walk(r, st, seed, STAIRS_DURATION, trot, terrain=terrain,
+                   parameters={**_terrain_params(r), "terrain_estimation": True})
+        fell = _fell(log)
+        rec["stalled"] = not fell and not crossed_staircase(log, terrain)  # up, but short of the end
+        rec["ok"] = not fell and not rec["stalled"]
     elif c in ("slope", "downhill"):
         rec["ok"] = not _fell(walk(r, st, seed, 20.0, trot, terrain=Terrain("slope", {"angle": trial.get("angle")}),
                                     parameters={"terrain_estimation": True}))
@@ -335,7 +349,7 @@ def _describe(recs) -> str:
     if c in ("payload", "noise", "slope", "downhill", "steps"):
         key = {"payload": "fraction", "noise": "scale", "slope": "angle", "downhill": "angle", "steps": "height"}[c]
         unit = {"payload": " of the mass", "noise": "x", "slope": " deg", "downhill": " deg", "steps": " m"}[c]
-        return ", ".join(f"{r['params'][key]:g}{unit}: {'ok' if r['ok'] else 'FALLS'}" for r in recs)
+        return ", ".join(f"{r['params'][key]:g}{unit}: {'ok' if r['ok'] else 'STALLS' if r.get('stalled') else 'FALLS'}" for r in recs)
     return f"{falls} of {len(recs)} fall"
 
 

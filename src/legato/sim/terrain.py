@@ -70,6 +70,14 @@ class Terrain:
                 raise InvalidParameterError(f"terrain {kind!r}: {key} must be in [{lo}, {hi}], got {merged[key]}")
         self.params = merged
 
+    def staircase_end(self) -> float:
+        """x [m] where a staircase's last step down meets the floor (steps only)."""
+        if self.kind != "steps":
+            raise InvalidParameterError(f"staircase_end: the terrain is {self.kind!r}, not 'steps'")
+        p = self.params
+        n = int(p["count"])
+        return p["start"] + n * p["run"] + 1.0 + (n - 1) * p["run"]  # up, the 1 m landing, down
+
     @classmethod
     def from_dict(cls, d: dict | str | None) -> Terrain:
         if d is None:
