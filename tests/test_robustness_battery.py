@@ -29,6 +29,24 @@ def test_trials_are_reproducible_and_checked():
         trials("hyq", "S1", checks=["kicks"])
 
 
+def test_the_long_run_draws_twists_across_the_envelope_every_3_to_6_s():
+    """The `long` check's 10 minutes: reproducible commands, a new one every 3 to 6 s, each bound
+    drawn within the robot's own envelope and reaching near its corners."""
+    from legato.eval.robustness import LONG_DURATION, long_commands
+    from legato.locomotion import envelope
+
+    g = envelope("hyq")["gaits"]["trot"]
+    pts = long_commands("hyq", 7000, LONG_DURATION)
+    assert pts == long_commands("hyq", 7000, LONG_DURATION) and pts != long_commands("hyq", 7001, LONG_DURATION)
+    assert LONG_DURATION == 600.0 and pts[0].t == 0.0 and pts[-1].t < LONG_DURATION
+    gaps = [b.t - a.t for a, b in zip(pts[:-1], pts[1:], strict=True)]
+    assert min(gaps) >= 3.0 - 1e-3 and max(gaps) <= 6.0 + 1e-3 and len(pts) >= 100
+    for key, bound in (("vx", g["speed"]), ("vy", g["lateral_speed"]), ("yaw_rate", g["yaw_rate"])):
+        values = [getattr(p, key) for p in pts]
+        assert max(abs(v) for v in values) <= bound and max(values) > 0.9 * bound and min(values) < -0.9 * bound
+    assert [t.params for t in trials("hyq", "S1", checks=["long"])] == [(("duration", 600.0),)] * 2
+
+
 def test_cli(tmp_path, capsys):
     from legato.cli import main
 

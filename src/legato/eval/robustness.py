@@ -80,6 +80,7 @@ CHECKS = {
     "rough": "rough ground +-8 cm, new terrain seeds, trot 0.3 m/s, 15 s",
     "slope": "slopes up (terrain estimation on), trot 0.3 m/s, 20 s",
     "downhill": "slopes down from a raised start pad (terrain estimation on), trot 0.3 m/s, 20 s",
+    "long": "10 min of random twists anywhere in the robot's trot envelope, a new one every 3-6 s, realistic sensor noise",
     "steps": "a staircase of 4 steps up and down, blind (terrain estimation on), trot 0.3 m/s, 30 s: crossed without a fall",
 }
 
@@ -129,6 +130,8 @@ def trials(robot: str, stack: str, quick: bool = False, checks=None, seed0: int 
             out += [Trial(c, robot, stack, seed0, (("angle", a),)) for a in ((10.0,) if quick else (10.0, 15.0, 20.0))]
         elif c == "downhill":
             out += [Trial(c, robot, stack, seed0, (("angle", a),)) for a in ((-10.0,) if quick else (-10.0, -15.0, -20.0))]
+        elif c == "long":
+            out += [Trial(c, robot, stack, seed0 + k, (("duration", LONG_DURATION),)) for k in range(1 if quick else 2)]
         elif c == "steps":
             out += [Trial(c, robot, stack, seed0, (("height", h),)) for h in ((0.05,) if quick else (0.05, 0.08, 0.10))]
     return out
@@ -159,6 +162,27 @@ def crossed_staircase(log, terrain) -> bool:
 def _fell(log) -> bool:
     s = log.summary
     return bool(s["fell"] or s.get("failed"))
+
+
+#: [s] of the long random-command run (the issue's 10 minutes)
+LONG_DURATION = 600.0
+
+
+def long_commands(robot: str, seed: int, duration: float) -> list:
+    """Random twists anywhere in the robot's trot envelope (each bound drawn independently, the
+    shaping scales a corner beyond it onto the envelope), a new one every 3 to 6 s."""
+    from legato.locomotion import envelope
+    from legato.sim.runner import CommandPoint
+
+    g = envelope(robot)["gaits"]["trot"]
+    bounds = {"vx": g["speed"], "vy": g["lateral_speed"], "yaw_rate": g["yaw_rate"]}
+    rng = np.random.default_rng(seed)
+    t, points = 0.0, []
+    while t < duration:
+        points.append(CommandPoint(t=round(t, 3), gait="trot", walk=True,
+                                   **{k: round(float(rng.uniform(-b, b)), 3) for k, b in bounds.items()}))
+        t += float(rng.uniform(3.0, 6.0))
+    return points
 
 
 def switch_commands(seed: int, duration: float) -> list:
@@ -206,6 +230,13 @@ def run_trial(trial: Trial) -> dict:
         rec["margin"] = round(log.summary["mean_velocity"]["vx"], 3)
         rec["top_speed"] = round(top, 3)
         rec["ok"] = not _fell(log) and rec["margin"] >= 0.8 * top  # walks at speed (a generated ANYmal C: 0.70 of 0.80)
+    elif c == "long":
+        from legato.robots import load_robot
+
+        log = walk(r, st, seed, trial.get("duration"), long_commands(r, seed, trial.get("duration")),
+                   noise=SensorNoise.realistic(load_robot(r)[0]))
+        rec["ok"] = not _fell(log)
+        rec["fall_time_s"] = log.summary.get("fall_time_s")
     elif c in ("twists", "fast"):
         cmd = {k: trial.get(k) for k in ("vx", "vy", "yaw_rate")}
         rec["ok"] = not _fell(walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, **cmd)]))
@@ -341,6 +372,10 @@ def _describe(recs) -> str:
         if rest:
             out.append(f"twists: {sum(not r['ok'] for r in rest)} of {len(rest)} fall")
         return "; ".join(out)
+    if c == "long":
+        fell = [r for r in recs if not r["ok"]]
+        at = ", ".join(f"{r['fall_time_s']:.0f} s" for r in fell if r.get("fall_time_s") is not None)
+        return f"{len(fell)} of {len(recs)} fall" + (f" (walking, at {at})" if at else "")
     if c == "delay":
         return f"walks at {recs[0]['margin']} ms" + (" (none)" if recs[0]["margin"] == 0 else "")
     if c == "friction":
