@@ -26,6 +26,29 @@ def test_60_s_of_random_gait_switches_do_not_fall(robot, stack):
     assert s["non_foot_contact_ticks"] == 0
 
 
+def test_naming_the_gait_already_walked_changes_nothing():
+    """A command stream that names the gait with every twist (`gait = "trot"` in each point, as
+    the long run's commands do): the run is bit-identical to the same twists without the name.
+    Set again as a change, the same gait once reset the first-cycle rule, the legs not ready
+    for their triggers skipped them, and HyQ's trot stood on four feet for half a cycle. A
+    change to another gait not yet taken is cancelled by naming the current one."""
+    from legato.eval.robustness import long_commands
+
+    named = long_commands("hyq", 7001, 12.0)  # the long run's: every point names the trot
+    assert len(named) >= 3 and all(p.gait == "trot" for p in named)
+    unnamed = [dataclasses.replace(p, gait=None) if k else p for k, p in enumerate(named)]
+    cancelled = sorted(unnamed + [CommandPoint(t=6.0, gait="crawl"), CommandPoint(t=6.0, gait="trot")], key=lambda p: p.t)
+    logs = [Simulation("hyq", stack="S1", seed=5).run(12.0, CommandSchedule(points)) for points in (unnamed, named, cancelled)]
+    for log in logs:
+        assert not log.summary["fell"]
+        assert set(log.column("controller", "gait_index")) == {0.0}  # trotted throughout
+    state = [i for i, name in enumerate(logs[0].columns["controller"]) if not name.startswith("time_")]  # not the timers
+    assert len(state) > 100
+    for other in logs[1:]:
+        np.testing.assert_array_equal(other.arrays["qpos"], logs[0].arrays["qpos"])
+        np.testing.assert_array_equal(other.arrays["controller"][:, state], logs[0].arrays["controller"][:, state])
+
+
 def test_crawl_speed_is_capped_by_the_gait():
     sim = Simulation("anymal_c", stack="S1")
     cap = next(g for g in sim.ctrl.gaits if g.name == "crawl").max_speed

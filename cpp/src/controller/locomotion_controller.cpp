@@ -190,6 +190,14 @@ void LocomotionController::stop_walking() { walk_requested_ = false; }
 void LocomotionController::set_gait(const std::string& name) {
   for (const auto& g : gaits_) {
     if (g.name == name) {
+      if (scheduler_.running() && name == scheduler_.gait().name) {
+        // The gait it runs: nothing changes, and a change to another one still pending is
+        // cancelled. Set again as a change, the same gait reset the scheduler's first-cycle rule,
+        // under which a leg not ready for its trigger skips it: a command stream that names the
+        // gait with every twist stopped HyQ's trot with all four feet down for half a cycle.
+        scheduler_.cancel_gait_change();
+        return;
+      }
       scheduler_.set_gait(g);
       return;
     }

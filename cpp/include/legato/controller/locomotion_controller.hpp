@@ -93,7 +93,9 @@ class LocomotionController : private LegTransitionHandler {
   void stand_down();  ///< from Standing (or Walking: stops walking first)
   void start_walking();  ///< from Standing (or queued while StandingUp)
   void stop_walking();   ///< swings in flight finish, then Standing
-  /// Gait by name, taken at the next cycle boundary while walking. Throws UnknownNameError.
+  /// Gait by name, taken at the next cycle boundary while walking; the gait already walked
+  /// changes nothing (its timing is kept) and cancels a change not yet taken. Throws
+  /// UnknownNameError.
   void set_gait(const std::string& name);
   /// Cycle time T [s] and duty factor of the current gait, now.
   void set_gait_timing(double cycle_time, double duty_factor);

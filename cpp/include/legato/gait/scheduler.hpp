@@ -36,6 +36,8 @@ class GaitScheduler {
   /// The gait in use at its own timing (the profile's, or set_timing()'s).
   const Gait& nominal_gait() const { return nominal_; }
   bool gait_change_pending() const { return pending_; }
+  /// Forgets a gait set while running that has not started yet (the current gait goes on).
+  void cancel_gait_change() { pending_ = false; }
   double phase() const { return phase_; }  ///< in [0, 1)
   int cycles() const { return cycles_; }
   /// Cycle boundaries crossed since the gait last changed while running (0 during the new gait's
