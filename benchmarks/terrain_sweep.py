@@ -1,6 +1,7 @@
 """Blind rough terrain on terrain seeds no scenario file uses: 10 cm blocks, +-8 cm heightfields
 and 10 cm steps, a trot at 0.3 m/s for 15 s (steps: 30 s, terrain estimation on, and a run that
-stops short of the staircase's end counts as stalled), S1 and S3, the battery's terrain settings (`legato robustness`: step height and reach depth 1.3 x the profile's),
+stops short of the staircase's end counts as stalled), S1 and S3, the battery's terrain settings
+(`legato robustness`: step height and reach depth 1.3 x the profile's),
 MuJoCo's ground truth. Prints every fall (its time, the touch-downs ended by the time-out) and the
 falls per robot, stack and terrain; `--set KEY=VALUE` (repeatable) builds every controller with a
 LocomotionParameters override, to compare variants on the same seeds.
@@ -16,15 +17,15 @@ import warnings
 from concurrent.futures import ProcessPoolExecutor
 
 from legato.cli import _setting  # --set's parser, as `legato run --set`
+from legato.eval.robustness import STAIRS_DURATION, _terrain_params, _walk, crossed_staircase
 
 TERRAINS = {"blocks": ("blocks", {"height": 0.10}, 15.0), "rough": ("rough", {"amplitude": 0.08}, 15.0),
-            "steps": ("steps", {"height": 0.10}, None), "steps8": ("steps", {"height": 0.08}, None)}  # None: STAIRS_DURATION
+            "steps": ("steps", {"height": 0.10}, STAIRS_DURATION), "steps8": ("steps", {"height": 0.08}, STAIRS_DURATION)}
 
 
 def run(job) -> tuple:
     robot, stack, name, seed, noisy, overrides = job
     warnings.simplefilter("ignore")
-    from legato.eval.robustness import STAIRS_DURATION, _terrain_params, _walk, crossed_staircase
     from legato.robots import load_robot
     from legato.sim.runner import CommandPoint, SensorNoise
     from legato.sim.terrain import Terrain
@@ -34,7 +35,7 @@ def run(job) -> tuple:
     parameters.update({k: v for k, v in overrides.items() if k in parameters})  # --set wins
     noise = SensorNoise.realistic(load_robot(robot)[0]) if noisy else None
     terrain = Terrain(kind, params, seed=seed)
-    log = _walk(robot, stack, seed, duration or STAIRS_DURATION, [CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)],
+    log = _walk(robot, stack, seed, duration, [CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)],
                 noise=noise, terrain=terrain, parameters=parameters, overrides=overrides)
     s = log.summary
     fell = bool(s["fell"] or s.get("failed"))

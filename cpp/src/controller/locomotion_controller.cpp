@@ -143,23 +143,18 @@ void LocomotionController::enter(LocomotionMode mode) {
   if (mode == LocomotionMode::StandingUp) {
     velocity_estimator_.reset();
     terrain_estimator_.forget_footholds();
-    // A stand-up starts with the saturation's limits engaged, until the output has been quiet
-    // for torque_limits_saturation_hold: a load unknown to the controller saturates the stand-up
-    // from its first ticks, and engaging the limits halfway up fell (ANYmal C, +75 %).
-    if (params_.torque_limits_saturation > 0.0) {
-      saturation_limited_ = true;
-      saturation_quiet_ = 0.0;
-    }
   }
-  if (mode == LocomotionMode::Walking) {
-    velocity_error_mean_.setZero();
-    // A walk start engages the saturation's limits, as a stand-up does (released after
-    // torque_limits_saturation_hold of quiet): with actuation delay the first clipped strides
-    // grow a roll oscillation before the saturation filter has risen.
-    if (params_.torque_limits_saturation > 0.0 && params_.torque_limits_walk_start) {
-      saturation_limited_ = true;
-      saturation_quiet_ = 0.0;
-    }
+  if (mode == LocomotionMode::Walking) velocity_error_mean_.setZero();
+  // A stand-up (and, with torque_limits_walk_start, a walk start) starts with the saturation's
+  // limits engaged, until the output has been quiet for torque_limits_saturation_hold: a load
+  // unknown to the controller saturates the stand-up from its first ticks, and engaging the
+  // limits halfway up fell (ANYmal C, +75 %); with actuation delay the first clipped strides
+  // grow a roll oscillation before the saturation filter has risen.
+  const bool engage = mode == LocomotionMode::StandingUp ||
+                      (mode == LocomotionMode::Walking && params_.torque_limits_walk_start);
+  if (engage && params_.torque_limits_saturation > 0.0) {
+    saturation_limited_ = true;
+    saturation_quiet_ = 0.0;
   }
 }
 

@@ -23,6 +23,7 @@ from legato.errors import InvalidParameterError, UnknownNameError
 __all__ = ["Terrain", "TERRAINS"]
 
 TERRAINS = ("flat", "rough", "blocks", "slope", "steps")
+STAIRS_LANDING = 1.0  # [m] the staircase's flat top between its steps up and down
 
 _DEFAULTS = {
     "flat": {},
@@ -76,7 +77,7 @@ class Terrain:
             raise InvalidParameterError(f"staircase_end: the terrain is {self.kind!r}, not 'steps'")
         p = self.params
         n = int(p["count"])
-        return p["start"] + n * p["run"] + 1.0 + (n - 1) * p["run"]  # up, the 1 m landing, down
+        return p["start"] + n * p["run"] + STAIRS_LANDING + (n - 1) * p["run"]  # up, the landing, down
 
     @classmethod
     def from_dict(cls, d: dict | str | None) -> Terrain:
@@ -195,11 +196,11 @@ class Terrain:
             self._geom(spec, name=f"step_up_{i}", type=mujoco.mjtGeom.mjGEOM_BOX,
                        size=[run / 2, p["width"] / 2, z / 2], pos=[p["start"] + (i + 0.5) * run, 0.0, z / 2])
         top_x = p["start"] + n * run
-        self._geom(spec, name="landing", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.5, p["width"] / 2, n * h / 2],
-                   pos=[top_x + 0.5, 0.0, n * h / 2])
+        self._geom(spec, name="landing", type=mujoco.mjtGeom.mjGEOM_BOX,
+                   size=[STAIRS_LANDING / 2, p["width"] / 2, n * h / 2], pos=[top_x + STAIRS_LANDING / 2, 0.0, n * h / 2])
         for i in range(n):  # down
             z = (n - i - 1) * h
             if z <= 0:
                 continue
             self._geom(spec, name=f"step_down_{i}", type=mujoco.mjtGeom.mjGEOM_BOX,
-                       size=[run / 2, p["width"] / 2, z / 2], pos=[top_x + 1.0 + (i + 0.5) * run, 0.0, z / 2])
+                       size=[run / 2, p["width"] / 2, z / 2], pos=[top_x + STAIRS_LANDING + (i + 0.5) * run, 0.0, z / 2])
