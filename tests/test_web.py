@@ -168,12 +168,19 @@ def _changed(a, b) -> float:
     return float((np.abs(_view(a) - _view(b)).max(axis=2) > 30).mean())
 
 
-def _settled(browser, timeout: float = 40.0):
+def _settled(browser, timeout: float = 40.0, unlike=None):
     """A screenshot once the page stops changing (software WebGL draws a few frames a second):
-    three screenshots, a second apart, alike."""
-    last, png = browser.screenshot()
-    still = 0
+    three screenshots, a second apart, alike. With `unlike` (the picture before a click), the
+    click's effect must show first: on a busy machine the round trip through the server can take
+    longer than the two still seconds, and the page before the update is also still."""
     end = time.time() + timeout
+    last, png = browser.screenshot()
+    while unlike is not None and _changed(last, unlike) < 0.005:
+        if time.time() > end:
+            raise TimeoutError("the page did not change after the click")
+        time.sleep(0.5)
+        last, png = browser.screenshot()
+    still = 0
     while time.time() < end:
         time.sleep(1.0)
         img, png = browser.screenshot()
@@ -214,12 +221,18 @@ def test_live_web_viewer_in_headless_chromium(tmp_path):
         browser.wait_for("document.querySelector('canvas') !== null", 30)
         browser.js(_click_label("pause"))
         _wait_log(tmp_path / "server.log", r"web: paused at")  # no frame is sent after this
-        shown, png = _settled(browser)  # the paused robot, every mesh and the sky loaded
+        first, _ = _settled(browser)  # the paused robot
+        # one hide-and-show cycle first, so that nothing still loading (a mesh, a texture) is
+        # taken for the robot; the checked cycle starts from the picture it leaves
+        for _ in ("hide", "show"):
+            browser.js(_click_label("robot"))
+            first, png = _settled(browser, unlike=first)
+        shown = first
         (tmp_path / "shown.png").write_bytes(png)
         browser.js(_click_label("robot"))
-        hidden, png_hidden = _settled(browser)
+        hidden, png_hidden = _settled(browser, unlike=shown)
         browser.js(_click_label("robot"))
-        again, png_again = _settled(browser)
+        again, png_again = _settled(browser, unlike=hidden)
         (tmp_path / "hidden.png").write_bytes(png_hidden)
         (tmp_path / "again.png").write_bytes(png_again)
         assert _view(shown).std() > 10  # not a blank canvas
