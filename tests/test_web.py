@@ -221,24 +221,30 @@ def test_live_web_viewer_in_headless_chromium(tmp_path):
         browser.wait_for("document.querySelector('canvas') !== null", 30)
         browser.js(_click_label("pause"))
         _wait_log(tmp_path / "server.log", r"web: paused at")  # no frame is sent after this
-        first, _ = _settled(browser)  # the paused robot
-        # one hide-and-show cycle first, so that nothing still loading (a mesh, a texture) is
-        # taken for the robot; the checked cycle starts from the picture it leaves
-        for _ in ("hide", "show"):
+        # Hide the robot and show it again: hiding changes the picture, showing restores it. Up
+        # to three cycles, each from the picture the last one left: in some runs of the whole
+        # file the paused page changes once by itself (the robot drawn lighter, the floor's grid
+        # shifted: 5 % of the view, seen in 2 of 4 runs of tests/test_web.py, never alone) and
+        # the cycle across that change does not match.
+        shown, png = _settled(browser)  # the paused robot
+        cycles = []
+        for _ in range(3):
             browser.js(_click_label("robot"))
-            first, png = _settled(browser, unlike=first)
-        shown = first
+            hidden, png_hidden = _settled(browser, unlike=shown)
+            browser.js(_click_label("robot"))
+            again, png_again = _settled(browser, unlike=hidden)
+            assert _view(shown).std() > 10  # not a blank canvas
+            changed, restored = _changed(shown, hidden), _changed(shown, again)
+            cycles.append((round(changed, 4), round(restored, 4)))
+            assert changed > 0.01, cycles  # the robot covers a good part of the view
+            if restored < 0.2 * changed:  # and it is the robot that was hidden
+                break
+            shown, png = again, png_again
         (tmp_path / "shown.png").write_bytes(png)
-        browser.js(_click_label("robot"))
-        hidden, png_hidden = _settled(browser, unlike=shown)
-        browser.js(_click_label("robot"))
-        again, png_again = _settled(browser, unlike=hidden)
         (tmp_path / "hidden.png").write_bytes(png_hidden)
         (tmp_path / "again.png").write_bytes(png_again)
-        assert _view(shown).std() > 10  # not a blank canvas
-        changed, restored = _changed(shown, hidden), _changed(shown, again)
-        assert changed > 0.01, changed  # the robot covers a good part of the view
-        assert restored < 0.2 * changed, (restored, changed)  # and it is the robot that was hidden
+        (tmp_path / "cycles.txt").write_text(repr(cycles))
+        assert restored < 0.2 * changed, cycles
         browser.js(_click_label("pause"))
         for _ in range(3):  # vx +0.05 each
             browser.js(_click_button("▲ forward"))
