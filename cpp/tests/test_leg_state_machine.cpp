@@ -113,12 +113,63 @@ void an_unready_trigger_is_dropped_when_asked() {
   }
 }
 
+void a_split_pair_never_leaves_one_side_standing() {
+  // A trot (LF+RH, RF+LH; legs 0-3) whose RF touched down by the time-out, late: when RF+LH are
+  // triggered again, LH has stood long enough and RF not, and LF still swings. LH alone would
+  // leave RF and RH, the two right legs. With the gait's phases it waits until LF is down.
+  const std::vector<double> trot{0.0, 0.5, 0.5, 0.0};
+  const double f_sw = 2.0, T_st = 1.0;  // min stance 0.5 x 1.0 s
+  for (const bool pairs : {false, true}) {
+    legato::LegTransitionRules rules;
+    rules.liftoff_phase = pairs ? &trot : nullptr;
+    legato::LegStateMachines legs(4);
+    Recorder rec;
+    bool contact[4] = {true, true, true, true};
+    auto tick = [&](int rf, int lh) {  // triggers for RF+LH (rf) or LF+RH (lh), as 0/1
+      Eigen::VectorXi trig = Eigen::VectorXi::Zero(4);
+      trig(1) = trig(2) = rf;
+      trig(0) = trig(3) = lh;
+      for (int i = 0; i < 4; ++i) legs.set_contact(i, contact[i], kDt);
+      legs.advance_clocks(kDt);
+      legs.step(kDt, f_sw, T_st, trig, true, rules, rec);
+    };
+    auto swinging = [&](int i) { return legs[i].phase == legato::LegPhase::Swing; };
+    legs.advance_clocks(1.0);
+    contact[1] = contact[2] = false;
+    tick(1, 0);
+    check(swinging(1) && swinging(2), "RF+LH lift off");
+    for (int k = 0; k < 300; ++k) tick(0, 0);
+    contact[2] = true;  // LH lands at s = 0.6, RF swings to its time-out (s = 2, 1 s)
+    for (int k = 0; k < 800 && swinging(1); ++k) tick(0, 0);
+    check(!swinging(1) && !swinging(2), "RF down by its time-out, LH by contact");
+    contact[1] = true;
+    contact[0] = contact[3] = false;
+    tick(0, 1);
+    check(swinging(0) && swinging(3), "LF+RH lift off (RF, LH stay: the other diagonal)");
+    for (int k = 0; k < 300; ++k) tick(0, 0);
+    contact[3] = true;  // RH lands at s = 0.6; LF swings on
+    tick(0, 0);
+    tick(0, 0);
+    check(!swinging(3) && swinging(0), "RH down, LF still up");
+    tick(1, 0);  // RF (stood 0.3 s) and LH (stood 0.75 s) triggered
+    check(!swinging(1), "RF, not ready, stays");
+    check(swinging(2) == !pairs, pairs ? "with the gait's pairs, LH waits (RF and RH would stay)"
+                                       : "without, LH lifts alone (the two right legs stay)");
+    if (!pairs) continue;
+    contact[0] = true;  // LF lands: LH may go (LF, RF, RH stay)
+    tick(0, 0);
+    tick(0, 0);
+    check(!swinging(0) && swinging(2), "LH lifts once LF is down");
+  }
+}
+
 }  // namespace
 
 int main() {
   touchdown_needs_an_unbroken_contact();
   liftoff_waits_for_the_supporting_contacts();
   an_unready_trigger_is_dropped_when_asked();
+  a_split_pair_never_leaves_one_side_standing();
   if (failures == 0) std::printf("leg state machine: all checks passed\n");
   return failures == 0 ? 0 : 1;
 }

@@ -1,5 +1,6 @@
 #include "legato/gait/leg_state_machine.hpp"
 
+#include <cmath>
 #include <limits>
 
 namespace legato {
@@ -87,7 +88,17 @@ void LegStateMachines::step(double dt, double swing_frequency, double stance_tim
   // The legs that stay must stand on the ground, not only be scheduled to: a leg that touched
   // down by the time-out, or bounced off its touch-down, holds no weight yet.
   const bool supported = supporting >= rules.min_stance_legs || waited_enough;
-  if (n_ready > 0 && stance - n_ready >= rules.min_stance_legs) {
+  bool paired = true;  // the support left is the gait's own (see LegTransitionRules::liftoff_phase)
+  if (rules.liftoff_phase != nullptr && n_ready > 0 && stance - n_ready == 2 &&
+      static_cast<int>(rules.liftoff_phase->size()) == n) {
+    int a = -1, b = -1;
+    for (int i = 0; i < n; ++i) {
+      if (legs_[i].phase != LegPhase::Stance || ready(legs_[i])) continue;
+      (a < 0 ? a : b) = i;
+    }
+    paired = std::abs((*rules.liftoff_phase)[a] - (*rules.liftoff_phase)[b]) < 1e-9;
+  }
+  if (n_ready > 0 && stance - n_ready >= rules.min_stance_legs && paired) {
     for (int i = 0; i < n; ++i) {
       LegState& l = legs_[i];
       if (!ready(l)) continue;

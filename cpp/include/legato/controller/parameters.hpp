@@ -83,6 +83,11 @@ struct LocomotionParameters {
   /// gait's support) have detected contacts: a leg that touched down by the time-out or bounced
   /// off its touch-down holds no weight yet. 0: lift-offs follow the schedule only.
   double liftoff_support_wait = 0.1;
+  /// A lift-off that would leave two legs in stance waits unless they are a pair of the gait (legs
+  /// of one lift-off phase: a trot's diagonal). A late touch-down that delays one leg of a pair
+  /// otherwise lets its partner lift alone, and the next lift-offs leave two legs of one side
+  /// (README, Robustness, "The long run"). False: the count of legs only.
+  bool liftoff_keep_pairs = true;
   /// Eq. 18 with the inertial term (footnote 12), from filtered encoder and gyro differences.
   bool contact_estimator_acceleration = true;
   double acceleration_filter_time = 0.01;  ///< its low-pass time constant [s]

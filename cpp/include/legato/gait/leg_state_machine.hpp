@@ -35,6 +35,10 @@ struct LegTransitionRules {
   /// A lift-off also waits, up to this long [s], while fewer than min_stance_legs of the legs
   /// that stay have a detected contact (0: no such wait).
   double support_wait_max = 0.0;
+  /// The gait's lift-off phases (one per leg), or none. With them a lift-off that would leave two
+  /// legs in stance waits unless the two share a lift-off phase: the pair the gait stands on (a
+  /// trot's diagonal), not two legs of a pair split by a late touch-down (two legs of one side).
+  const std::vector<double>* liftoff_phase = nullptr;
 };
 
 /// What the controller does at each transition, called in leg order as it happens.
