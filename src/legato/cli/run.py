@@ -72,9 +72,18 @@ def print_summary(log, out=None) -> None:
         f"  controller / tick  median {s['controller_us']['median']:.1f} us, p99 {s['controller_us']['p99']:.1f} us, max {s['controller_us']['max']:.0f} us",
         f"  WBC                {s['wbc_degraded_ticks']} degraded, {s['wbc_failed_ticks']} failed ticks; {s['saturated_ticks']} ticks with a torque clipped, "
         f"{s['torque_limits_engaged_ticks']} with the limits in the QP",
+        "  end stops          " + _end_stop_line(s.get("end_stop_ticks")),
         f"  wall time          {s['wall_s']:.1f} s (real-time factor {s['real_time_factor']:.1f})",
     ]
     print("\n".join(lines), file=out)
+
+
+def _end_stop_line(e) -> str:
+    if not e:
+        return "-"
+    if not e["ticks"]:
+        return "no joint within 0.01 rad of a limit"
+    return f"{e['ticks']} ticks ({100 * e['fraction']:.1f} %) with a joint within 0.01 rad of a limit"
 
 
 def print_model_repairs(sim_model, out=None) -> None:

@@ -8,10 +8,41 @@ import numpy as np
 from legato._core import LocomotionMode, SafetyReason, TickStatus
 from legato.eval.metrics import base_velocity_horizontal, quat_wxyz_to_rpy, support_height
 
-__all__ = ["summarize", "FALL_TILT_RAD"]
+__all__ = ["summarize", "joint_ranges", "FALL_TILT_RAD", "END_STOP_RAD"]
 
 #: A fall: roll or pitch beyond this [rad], or the trunk touching the ground (issue 4's definition).
 FALL_TILT_RAD = 1.0
+
+
+#: A joint "on its end stop": within this of a position limit of the simulated robot [rad].
+END_STOP_RAD = 0.01
+
+
+def joint_ranges(model, names) -> np.ndarray:
+    """(n, 2) [lower, upper] of a MuJoCo model's joints by name (+-inf where a joint has no
+    limit), in the order given."""
+    import mujoco
+
+    rows = []
+    for name in names:
+        j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        if j < 0:
+            raise KeyError(f"no joint named {name!r} in the MuJoCo model")
+        rows.append(model.jnt_range[j] if model.jnt_limited[j] else (-np.inf, np.inf))
+    return np.array(rows, dtype=float).reshape(-1, 2)
+
+
+def _end_stops(qpos, walk, joint_range, names) -> dict:
+    """Walking ticks with a joint within END_STOP_RAD of its limit (the mechanical stop the
+    controller does not know of), in all and per joint (by name; those with any)."""
+    if joint_range is None or len(joint_range) == 0:
+        return {"ticks": 0, "fraction": 0.0, "by_joint": {}}
+    q = qpos[walk, 7:7 + len(joint_range)]
+    at = (q < joint_range[:, 0] + END_STOP_RAD) | (q > joint_range[:, 1] - END_STOP_RAD)
+    any_ = at.any(axis=1)
+    per = at.sum(axis=0)
+    return {"ticks": int(any_.sum()), "fraction": float(any_.mean()) if any_.size else 0.0,
+            "by_joint": {names[j]: int(per[j]) for j in np.flatnonzero(per)}}
 
 
 def _stats(x) -> dict:
@@ -101,6 +132,8 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, wall, stats) -> di
         "late_touchdowns": int(stats["late_touchdowns"]),
         "touchdowns": int(stats["touchdowns"]),
         "saturated_ticks": int(stats["saturated_ticks"]),
+        "end_stop_ticks": _end_stops(qpos, walk, stats.get("joint_range"),
+                                     [n[2:] for n in columns["qpos"][7:]]),
         "torque_limits_engaged_ticks": int(c[walk, col("torque_limits_engaged")].sum()),
         "wbc_failed_ticks": int(((status == TickStatus.FAILED.value) & active).sum()),
         "wbc_degraded_ticks": int(((status == TickStatus.DEGRADED.value) & active).sum()),

@@ -21,7 +21,7 @@ import numpy as np
 from legato._checks import check_number
 from legato.errors import InvalidParameterError
 from legato.eval.metrics import base_velocity_horizontal, quat_wxyz_to_rpy, support_height
-from legato.eval.summary import summarize
+from legato.eval.summary import joint_ranges, summarize
 from legato.locomotion import make_locomotion
 from legato.robots import RobotProfile, load_robot
 from legato.sim.commands import COMMAND_KEYS, CommandPoint, CommandSchedule, load_commands
@@ -254,7 +254,7 @@ class Simulation:
             "plant": dataclasses.asdict(plant.options),
         }
         stats = {"late_touchdowns": ctrl.late_touchdowns, "touchdowns": ctrl.touchdowns,
-                 "saturated_ticks": ctrl.saturated_ticks}
+                 "saturated_ticks": ctrl.saturated_ticks, "joint_range": joint_ranges(self.plant.model, self.robot_model.joint_names)}
         failed = {"failed": failure is not None, "failure": failure}
         if not log:
             return RunLog(self.robot, self.stack, dt, walk_start, t, {}, {}, {
