@@ -263,6 +263,9 @@ def test_run_directory_plots_table3_and_results(tmp_path):
     assert "| LF-Z |" in (d / "table3.md").read_text()
     table = results_markdown([m, {"scenario": "x", "robot": "hyq", "terrain": "flat", "stack": "S1", "error": "boom"}])
     assert table.count("\n") == 3 and "| hyq-trunk-disturbance | hyq | flat | S1 |" in table and "error: boom" in table
+    header, _, row, error = table.split("\n")
+    assert "| end stops [%] |" in header and header.count("|") == row.count("|") == error.count("|")
+    assert row.split("|")[header.split("|").index(" end stops [%] ")].strip() == f"{100 * m['end_stop_fraction']:.1f}"
 
 
 def test_scenarios_command_runs_in_parallel(tmp_path, capsys):

@@ -144,6 +144,7 @@ def compute_metrics(log, feet=None, labels=("LF", "RH")) -> dict:
     m["safe_mode_reason"] = s.get("safe_mode_reason")
     m["safe_mode_time_s"] = s.get("safe_mode_time_s")
     m["fall_time_s"] = s.get("fall_time_s")
+    m["end_stop_fraction"] = float(s.get("end_stop_ticks", {}).get("fraction", 0.0))
     m["controller_us"] = dict(s["controller_us"])
     m["real_time_factor"] = s["real_time_factor"]
     m["window_s"] = [float(start - log.walk_start), float(min(end, t[-1] + dt) - log.walk_start)]

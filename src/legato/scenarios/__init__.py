@@ -295,14 +295,15 @@ def run_many(scenarios: list[Scenario], out_dir="runs/scenarios", workers: int |
 def results_markdown(results: list[dict]) -> str:
     """The results table: one row per scenario."""
     lines = ["| scenario | robot | terrain | stack | distance [m] | vx err [m/s] | roll err [rad] | pitch err [rad] "
-             "| height err [m] | falls | ctrl median [µs] | RTF |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| height err [m] | falls | end stops [%] | ctrl median [µs] | RTF |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         if "error" in r:
-            lines.append(f"| {r['scenario']} | {r['robot']} | {r['terrain']} | {r['stack']} | error: {r['error']} |||||||")
+            lines.append(f"| {r['scenario']} | {r['robot']} | {r['terrain']} | {r['stack']} | error: {r['error']} |||||||||")
             continue
         lines.append(
             f"| {r['scenario']} | {r['robot']} | {r['terrain']} | {r['stack']} | {r['distance_m']:.2f} | "
             f"{r['velocity_error']['vx']:.3f} | {r['roll']['mean']:.4f} | {r['pitch']['mean']:.4f} | "
-            f"{r['height']['mean']:.4f} | {r['falls']} | {r['controller_us']['median']:.1f} | {r['real_time_factor']:.1f} |")
+            f"{r['height']['mean']:.4f} | {r['falls']} | {100 * r.get('end_stop_fraction', 0.0):.1f} | "
+            f"{r['controller_us']['median']:.1f} | {r['real_time_factor']:.1f} |")
     return "\n".join(lines)
