@@ -224,8 +224,8 @@ def test_live_web_viewer_in_headless_chromium(tmp_path):
         # Hide the robot and show it again: hiding changes the picture, showing restores it. Up
         # to three cycles, each from the picture the last one left: in some runs of the whole
         # file the paused page changes once by itself (the robot drawn lighter, the floor's grid
-        # shifted: 5 % of the view, seen in 2 of 4 runs of tests/test_web.py, never alone) and
-        # the cycle across that change does not match.
+        # shifted: 5 % of the view; before this loop, 3 of 3 runs of the file failed on it, 0 of
+        # 7 of this test alone) and the cycle across that change does not match.
         shown, png = _settled(browser)  # the paused robot
         cycles = []
         for _ in range(3):
