@@ -79,11 +79,13 @@ def print_summary(log, out=None) -> None:
 
 
 def _end_stop_line(e) -> str:
+    from legato.eval.summary import END_STOP_RAD
+
     if not e:
         return "-"
     if not e["ticks"]:
-        return "no joint within 0.01 rad of a limit"
-    return f"{e['ticks']} ticks ({100 * e['fraction']:.1f} %) with a joint within 0.01 rad of a limit"
+        return f"no joint within {END_STOP_RAD:g} rad of a limit"
+    return f"{e['ticks']} ticks ({100 * e['fraction']:.1f} %) with a joint within {END_STOP_RAD:g} rad of a limit"
 
 
 def print_model_repairs(sim_model, out=None) -> None:

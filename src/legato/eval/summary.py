@@ -41,7 +41,7 @@ def _end_stops(qpos, walk, joint_range, names) -> dict:
     at = (q < joint_range[:, 0] + END_STOP_RAD) | (q > joint_range[:, 1] - END_STOP_RAD)
     any_ = at.any(axis=1)
     per = at.sum(axis=0)
-    return {"ticks": int(any_.sum()), "fraction": float(any_.mean()) if any_.size else 0.0,
+    return {"ticks": int(any_.sum()), "fraction": float(any_.mean()),
             "by_joint": {names[j]: int(per[j]) for j in np.flatnonzero(per)}}
 
 
