@@ -184,7 +184,8 @@ int run(const char* urdf, bool use_s3) {
 /// torque limit, which the saturation check would trip on: it is off here).
 /// With `release` 1: the torque limits in the QPs, released after a large velocity error (the
 /// synthetic plant's odometry errs often, so the limits toggle on many ticks). With 2: the limits
-/// engaged by saturation (from the stand-up, held 50 ms) and released after pushes.
+/// engaged by saturation (from the stand-up, held 50 ms) and released after pushes. With 0: the
+/// swing legs' joint margin (swing_joint_margin) on.
 int run_locomotion(const char* urdf, const char* stack, int release = 0) {
   using namespace legato;
   auto model = examples::load_hyq(urdf);
@@ -199,6 +200,7 @@ int run_locomotion(const char* urdf, const char* stack, int release = 0) {
     p.torque_limits_saturation = 0.3;
     p.torque_limits_saturation_hold = 0.05;
   }
+  if (!release) p.swing_joint_margin = 0.2;  // the swing legs' range-aware CLIK, on many swing ticks
   p.stand_up_time = 0.3;
   p.stand_down_time = 0.3;
   p.safety_saturation_time = 1e9;

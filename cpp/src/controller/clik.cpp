@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "legato/core/math.hpp"
 
@@ -16,6 +18,53 @@ constexpr double kLegDamping = 1e-6;
 Eigen::Vector3d damped_leg_solve(const Eigen::Matrix3d& J, const Eigen::Vector3d& foot_velocity) {
   const Eigen::Matrix3d A = J * J.transpose() + kLegDamping * Eigen::Matrix3d::Identity();
   return J.transpose() * A.llt().solve(foot_velocity);
+}
+
+/// A swing leg's joint velocities that keep its references o.margin inside [lo, hi]: a joint
+/// whose reference would approach its inner bound faster than a stop at o.braking [rad/s^2]
+/// allows is given that rate (one beyond the bound returns at gain P), and the leg's other
+/// joints solve for what is left of the foot's velocity (damped least squares on their columns,
+/// the vertical row weighted o.height_weight: the foot keeps its height and gives up progress),
+/// repeated while a newly free solution passes another bound.
+void range_aware_solve(const Eigen::Matrix3d& J, const Eigen::Vector3d& rhs, const std::vector<int>& leg,
+                       const Vector& q_ref, const Vector& lo, const Vector& hi, const SwingJointRange& o,
+                       double P, double dt, Eigen::Vector3d& qdot) {
+  const double margin = o.margin;
+  Eigen::Vector3d held = Eigen::Vector3d::Zero();
+  bool is_held[3] = {false, false, false};
+  for (int pass = 0; pass < 3; ++pass) {
+    bool changed = false;
+    for (int k = 0; k < 3; ++k) {
+      if (is_held[k]) continue;
+      const int j = leg[k];
+      const double m = std::min(margin, 0.25 * (hi(j) - lo(j)));
+      const double a = lo(j) + m, b = hi(j) - m;
+      // The fastest outward (slowest inward) rate allowed: to the bound this tick, or, beyond
+      // it, back at gain P.
+      const double min_rate = q_ref(j) >= a ? -std::min(std::sqrt(2.0 * o.braking * (q_ref(j) - a)), (q_ref(j) - a) / dt)
+                                            : P * (a - q_ref(j));
+      const double max_rate = q_ref(j) <= b ? std::min(std::sqrt(2.0 * o.braking * (b - q_ref(j))), (b - q_ref(j)) / dt)
+                                            : P * (b - q_ref(j));
+      if (qdot(k) < min_rate) {
+        held(k) = min_rate;
+      } else if (qdot(k) > max_rate) {
+        held(k) = max_rate;
+      } else {
+        continue;
+      }
+      is_held[k] = changed = true;
+    }
+    if (!changed) return;
+    Eigen::Matrix3d Jf = J;
+    for (int k = 0; k < 3; ++k) {
+      if (is_held[k]) Jf.col(k).setZero();
+    }
+    const Eigen::Vector3d W(1.0, 1.0, o.height_weight);
+    qdot = damped_leg_solve(W.asDiagonal() * Jf, W.asDiagonal() * (rhs - J * held));
+    for (int k = 0; k < 3; ++k) {
+      if (is_held[k]) qdot(k) = held(k);
+    }
+  }
 }
 }  // namespace
 
@@ -83,7 +132,8 @@ void Clik::touchdown(const RobotModel& model, int leg, const LegStateMachines& l
 }
 
 void Clik::step(const RobotModel& model, const LegStateMachines& legs, const Eigen::Vector3d& twist,
-                double height_error, double P, double dt, Matrix3X& foot_ref, Matrix3X& foot_vel_ref) {
+                double height_error, double P, double dt, Matrix3X& foot_ref, Matrix3X& foot_vel_ref,
+                const SwingJointRange& swing_range) {
   const Eigen::Matrix3d& R_wb = model.rotation_base_to_world();
   const Eigen::Matrix3d& R_wh = model.rotation_horizontal_to_world();
   // Desired base angular velocity in the base frame (the references' rotation).
@@ -111,8 +161,11 @@ void Clik::step(const RobotModel& model, const LegStateMachines& legs, const Eig
     // Base-frame foot velocity J qdot = R^T xdot_w - omega x p (the base's own rotation).
     const Eigen::Vector3d rhs = R_wb.transpose() * xdot_w - omega_b.cross(p_b);
     const Eigen::Matrix3d J = ref_leg_jac_.middleRows<3>(3 * i);
-    const Eigen::Vector3d qdot = damped_leg_solve(J, rhs);
+    Eigen::Vector3d qdot = damped_leg_solve(J, rhs);
     const auto& leg = model.leg_joints(i);
+    if (swing_range.margin > 0.0 && legs[i].phase == LegPhase::Swing) {
+      range_aware_solve(J, rhs, leg, q_ref_, lo, hi, swing_range, P, dt, qdot);
+    }
     for (int k = 0; k < 3; ++k) {
       const int j = leg[k];
       double qd = q_ref_(j) + qdot(k) * dt;

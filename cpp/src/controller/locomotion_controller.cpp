@@ -375,7 +375,8 @@ void LocomotionController::locomote() {
   const double dh = std::clamp(shaper_.height() - height_estimator_.filtered(),
                                -params_.max_height_correction, params_.max_height_correction);
   const Eigen::Vector3d twist = mode_ == LocomotionMode::Walking ? shaper_.twist() : Eigen::Vector3d::Zero();
-  clik_.step(*model_, legs_, twist, dh, params_.clik_gain, params_.dt, foot_ref_, foot_vel_ref_);
+  clik_.step(*model_, legs_, twist, dh, params_.clik_gain, params_.dt, foot_ref_, foot_vel_ref_,
+             SwingJointRange{params_.swing_joint_margin, params_.swing_joint_braking, params_.swing_height_weight});
 }
 
 void LocomotionController::step_gait() {

@@ -61,6 +61,12 @@ void LocomotionParameters::validate(int n, int n_feet) const {
   for (int k = 0; k < 3; ++k) detail::check_positive(swing_kd(k), "LocomotionParameters.swing_kd");
   detail::check_non_negative(step_height, "LocomotionParameters.step_height", "m");
   detail::check_non_negative(reach_depth, "LocomotionParameters.reach_depth", "m");
+  detail::check_non_negative(swing_joint_margin, "LocomotionParameters.swing_joint_margin", "rad");
+  detail::check_positive(swing_joint_braking, "LocomotionParameters.swing_joint_braking");
+  if (!(swing_height_weight >= 1.0 && std::isfinite(swing_height_weight))) {
+    throw InvalidParameterError("LocomotionParameters.swing_height_weight must be finite and >= 1, got " +
+                                std::to_string(swing_height_weight));
+  }
   detail::check_non_negative(touchdown_timeout_phase, "LocomotionParameters.touchdown_timeout_phase");
   detail::check_non_negative(load_time, "LocomotionParameters.load_time", "s");
   if (!(max_command_speed > 0.0) || !(max_command_yaw_rate > 0.0)) {

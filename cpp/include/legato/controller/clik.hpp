@@ -9,6 +9,14 @@
 
 namespace legato {
 
+/// How a swing leg's CLIK keeps its joints inside the URDF's limits (LocomotionParameters'
+/// swing_joint_margin, swing_joint_braking, swing_height_weight). margin 0: clamped at the limits.
+struct SwingJointRange {
+  double margin = 0.0;          ///< [rad] inside each limit
+  double braking = 30.0;        ///< [rad/s^2] the references' deceleration towards it
+  double height_weight = 10.0;  ///< the foot's vertical velocity's weight against the horizontal
+};
+
 class Clik {
  public:
   Clik(const RobotModel& model, const Vector& initial_posture);
@@ -31,9 +39,12 @@ class Clik {
   /// Eq. 30 for swing legs (foot_ref, foot_vel_ref given, base-centred W), Eq. 31 and 32 for
   /// stance legs (their feet move at minus the twist in use and against the height error
   /// height_error = h_ref - h [m]; foot_ref and foot_vel_ref are written for them), integrated
-  /// over dt [s] with gain P [1/s] and kept within the URDF's joint limits.
+  /// over dt [s] with gain P [1/s] and kept within the URDF's joint limits; a swing leg's joints
+  /// swing_range.margin [rad] inside them (when > 0), its other joints then following the foot in
+  /// weighted least squares.
   void step(const RobotModel& model, const LegStateMachines& legs, const Eigen::Vector3d& twist,
-            double height_error, double gain, double dt, Matrix3X& foot_ref, Matrix3X& foot_vel_ref);
+            double height_error, double gain, double dt, Matrix3X& foot_ref, Matrix3X& foot_vel_ref,
+            const SwingJointRange& swing_range = SwingJointRange{});
   /// The feet of the current references, base-centred W (foot_ref while blending postures).
   void feet_of_references(const RobotModel& model, Matrix3X& foot_ref);
 

@@ -21,6 +21,18 @@ struct LocomotionParameters {
   double step_height = 0.1;          ///< H_s [m] (Table 2)
   double clik_gain = 10.0;           ///< P [1/s] (Table 2)
   double reach_depth = 0.1;          ///< reaching below the lift-off height [m] (Sec. 3.3)
+  /// [rad] Swing legs' CLIK (Eq. 30) keeps each joint's reference this far inside the URDF's
+  /// limits (not in the paper): a joint's reference slows down towards it at swing_joint_braking
+  /// [rad/s^2] (beyond it, it returns at clik_gain) and the leg's other joints follow the foot's
+  /// velocity in least squares, its vertical component weighted swing_height_weight, so the foot
+  /// keeps its height and gives up forward progress where the path leaves the reachable set,
+  /// instead of the joint resting on its end stop. HyQ's fast trot swings its hind HFEs onto
+  /// their limits on 13-35 % of the ticks; with 0.05 on 0-0.8 % (README, "The end stops").
+  /// Held abruptly (no braking), the swing's torque spike read as a touch-down at mid-swing.
+  /// 0: references clamped at the limits only (the paper).
+  double swing_joint_margin = 0.0;
+  double swing_joint_braking = 30.0;  ///< [rad/s^2] (see swing_joint_margin)
+  double swing_height_weight = 10.0;  ///< (see swing_joint_margin), >= 1
   /// Swing phases past the planned swing (s = 1) after which a swing with no detected contact
   /// is ended anyway: the leg goes to stance and `late_touchdowns` counts it. So a missed
   /// touch-down delays the gait by at most this much of a swing, never forever.
