@@ -62,6 +62,7 @@ void bind_controller(nb::module_& m) {
       .def_rw("clik_gain", &P::clik_gain)
       .def_rw("reach_depth", &P::reach_depth)
       .def_rw("swing_joint_margin", &P::swing_joint_margin)
+      .def_rw("end_stop_tolerance", &P::end_stop_tolerance)
       .def_rw("swing_joint_braking", &P::swing_joint_braking)
       .def_rw("swing_height_weight", &P::swing_height_weight)
       .def_rw("touchdown_timeout_phase", &P::touchdown_timeout_phase)

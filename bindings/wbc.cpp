@@ -213,7 +213,9 @@ void bind_wbc(nb::module_& m) {
       .def(nb::init<const RobotModel&, double, std::string>(), "model"_a, "limit"_a = 500.0,
            "name"_a = "joint_acceleration")
       .def("set_limit", &JointAccelerationBounds::set_limit, "limit"_a)
-      .def("set_limits", &JointAccelerationBounds::set_limits, "limits"_a);
+      .def("set_limits", &JointAccelerationBounds::set_limits, "limits"_a)
+      .def("set_end_stops", &JointAccelerationBounds::set_end_stops, "tolerance"_a)
+      .def_prop_ro("end_stop_tolerance", &JointAccelerationBounds::end_stop_tolerance);
   nb::class_<TorqueLimitsConstraint, Constraint>(m, "TorqueLimitsConstraint")
       .def(nb::init<const RobotModel&, std::string>(), "model"_a, "name"_a = "torque_limits")
       .def("set_limits", &TorqueLimitsConstraint::set_limits, "limits"_a)

@@ -62,6 +62,7 @@ void LocomotionParameters::validate(int n, int n_feet) const {
   detail::check_non_negative(step_height, "LocomotionParameters.step_height", "m");
   detail::check_non_negative(reach_depth, "LocomotionParameters.reach_depth", "m");
   detail::check_non_negative(swing_joint_margin, "LocomotionParameters.swing_joint_margin", "rad");
+  detail::check_non_negative(end_stop_tolerance, "LocomotionParameters.end_stop_tolerance", "rad");
   detail::check_positive(swing_joint_braking, "LocomotionParameters.swing_joint_braking");
   if (!(swing_height_weight >= 1.0 && std::isfinite(swing_height_weight))) {
     throw InvalidParameterError("LocomotionParameters.swing_height_weight must be finite and >= 1, got " +
@@ -162,6 +163,7 @@ void configure_tasks(StandardTasks& tasks, const LocomotionParameters& p) {
   tasks.orientation->set_gains(Eigen::Vector3d::Constant(p.orientation_kp),
                                Eigen::Vector3d::Constant(p.orientation_kd));
   tasks.joint_acceleration->set_limit(p.joint_acceleration_limit);
+  tasks.joint_acceleration->set_end_stops(p.end_stop_tolerance);
 }
 
 void LocomotionCommand::validate(const LocomotionParameters& p) const {

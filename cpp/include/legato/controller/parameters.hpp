@@ -49,6 +49,12 @@ struct LocomotionParameters {
   double yaw_tracking_window = 0.3;  ///< the yaw reference stays this close to the measured [rad]
   double orientation_kp = 1000.0, orientation_kd = 100.0;  ///< trunk task gains (Sec. 5)
   double joint_acceleration_limit = 500.0;  ///< q̈ bound [rad/s^2] (Table 2)
+  /// [rad] End stops in Eq. 12 (not in the paper): a joint within this of its URDF limit and not
+  /// moving away may not accelerate into it (wbc/constraints/joint_acceleration_bounds.hpp).
+  /// The QP otherwise counts on an acceleration, and its reaction on the trunk, that the stop
+  /// prevents: a HyQ leg that lifted off from its HFE stop was pushed into it at +120 N m while
+  /// its swing reference went forward. 0: off.
+  double end_stop_tolerance = 0.0;
   double height_rate = 0.1;          ///< height command rate limit [m/s]
   /// Rate limit of the height estimate used by Eq. 32 [m/s]: the mean over the stance feet
   /// jumps at each support exchange on uneven ground.
