@@ -24,7 +24,7 @@ Eigen::Vector3d damped_leg_solve(const Eigen::Matrix3d& J, const Eigen::Vector3d
 /// whose reference would approach its inner bound faster than a stop at o.braking [rad/s^2]
 /// allows is given that rate (one beyond the bound returns at gain P), and the leg's other
 /// joints solve for what is left of the foot's velocity (damped least squares on their columns,
-/// the vertical row weighted o.height_weight: the foot keeps its height and gives up progress),
+/// the base z row weighted o.height_weight: the foot keeps its height and gives up progress),
 /// repeated while a newly free solution passes another bound.
 void range_aware_solve(const Eigen::Matrix3d& J, const Eigen::Vector3d& rhs, const std::vector<int>& leg,
                        const Vector& q_ref, const Vector& lo, const Vector& hi, const SwingJointRange& o,
