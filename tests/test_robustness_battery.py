@@ -100,3 +100,26 @@ def test_controller_settings_reach_every_trial_and_are_checked(monkeypatch, caps
     assert main(["run", "--duration", "0.3", "--walk-start", "0.5", "--set", "torque_limits=true",
                  "--log", str(tmp_path / "run.npz")]) == 0
     assert "torque_limits = True" in capsys.readouterr().out
+
+
+def test_a_safety_trip_counts_as_a_fall_at_its_own_time():
+    """The supervisor's trip lowers the robot in Damping; its trunk may touch the ground much later
+    (the long run's seed 47, HyQ S1: tripped at 10.7 s, trunk down at 30.9 s), or never in a short
+    trial. The battery counts the trip, at the earlier of the two times."""
+    from types import SimpleNamespace
+
+    from legato.eval.robustness import _fall_time, _fell
+
+    def log(**kw):
+        s = {"fell": False, "fall_time_s": None, "safe_mode": None, "safe_mode_time_s": None, "failed": False}
+        s.update(kw)
+        return SimpleNamespace(summary=s)
+
+    assert not _fell(log()) and _fall_time(log()) is None
+    tripped = log(safe_mode="damping", safe_mode_time_s=10.661)
+    assert _fell(tripped) and _fall_time(tripped) == 10.661
+    both = log(fell=True, fall_time_s=30.91, safe_mode="damping", safe_mode_time_s=10.661)
+    assert _fell(both) and _fall_time(both) == 10.661
+    fell_first = log(fell=True, fall_time_s=5.0, safe_mode="damping", safe_mode_time_s=5.2)
+    assert _fall_time(fell_first) == 5.0
+    assert _fell(log(failed=True))

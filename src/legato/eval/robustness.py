@@ -160,8 +160,18 @@ def crossed_staircase(log, terrain) -> bool:
 
 
 def _fell(log) -> bool:
+    """A fall (MuJoCo's ground truth), a failed run, or the supervisor in a safe mode: a trip
+    lowers the robot in Damping, and it may sit for many seconds before its trunk touches (the
+    long run's seed 47, HyQ S1: tripped on height_collapse at 10.7 s, trunk down at 30.9 s)."""
     s = log.summary
-    return bool(s["fell"] or s.get("failed"))
+    return bool(s["fell"] or s.get("failed") or s.get("safe_mode"))
+
+
+def _fall_time(log) -> float | None:
+    """[s] after the walk start: the fall or the safe mode's trip, whichever came first."""
+    s = log.summary
+    times = [x for x in (s.get("fall_time_s"), s.get("safe_mode_time_s")) if x is not None]
+    return min(times) if times else None
 
 
 #: [s] of the long random-command run (the issue's 10 minutes)
@@ -236,7 +246,7 @@ def run_trial(trial: Trial) -> dict:
         log = walk(r, st, seed, trial.get("duration"), long_commands(r, seed, trial.get("duration")),
                    noise=SensorNoise.realistic(load_robot(r)[0]))
         rec["ok"] = not _fell(log)
-        rec["fall_time_s"] = log.summary.get("fall_time_s")
+        rec["fall_time_s"] = _fall_time(log)
     elif c in ("twists", "fast"):
         cmd = {k: trial.get(k) for k in ("vx", "vy", "yaw_rate")}
         rec["ok"] = not _fell(walk(r, st, seed, trial.get("duration"), [CommandPoint(t=0.0, gait="trot", walk=True, **cmd)]))
