@@ -1,5 +1,5 @@
 """HyQ's (or any robot's) trot on its joints' end stops (README, "The end stops"): 15 s trots at
-the given speeds, realistic sensor noise, S1 and S3, two noise seeds; prints each run's fall,
+the given speeds, realistic sensor noise, S1 and S3, two noise seeds; prints each run's fall (or safety trip),
 mean speed and the fraction of walking ticks with a joint within END_STOP_RAD of its limit
 (the summary's `end_stop_ticks`), with the joints most often there.
 
@@ -9,41 +9,41 @@ mean speed and the fraction of walking ticks with a joint within END_STOP_RAD of
 from __future__ import annotations
 
 import argparse
-import ast
 import sys
 import warnings
 from concurrent.futures import ProcessPoolExecutor
 
 
 def run(job) -> tuple:
-    robot, stack, seed, vx, overrides, seconds = job
+    robot, stack, seed, vx, settings, seconds = job
     warnings.simplefilter("ignore")
+    from legato.eval.summary import run_failed
     from legato.locomotion import make_locomotion
     from legato.robots import load_robot
     from legato.sim.runner import CommandPoint, CommandSchedule, SensorNoise, Simulation
 
-    ctrl = make_locomotion(robot, stack=stack, **overrides)
+    ctrl = make_locomotion(robot, stack=stack, **settings)
     sim = Simulation(robot, ctrl, seed=seed, noise=SensorNoise.realistic(load_robot(robot)[0]))
     s = sim.run(seconds, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=vx)])).summary
     e = s["end_stop_ticks"]
     top = sorted(e["by_joint"].items(), key=lambda kv: -kv[1])[:3]
-    return stack, seed, vx, bool(s["fell"] or s.get("failed")), s["mean_velocity"]["vx"], e["fraction"], top
+    return stack, seed, vx, run_failed(s), s["mean_velocity"]["vx"], e["fraction"], top
 
 
 def main() -> int:
+    from legato.cli import _setting, overrides
+
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--robot", default="hyq")
     ap.add_argument("--speeds", default="0.5,0.8,1.0")
     ap.add_argument("--seeds", default="1,2")
     ap.add_argument("--seconds", type=float, default=15.0)
-    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="a controller parameter")
+    ap.add_argument("--set", dest="settings", type=_setting, action="append", metavar="KEY=VALUE",
+                    help="a controller parameter, as `legato robustness --set`")
     ap.add_argument("--workers", type=int, default=2)
     args = ap.parse_args()
-    overrides = {}
-    for kv in args.set:
-        k, v = kv.split("=", 1)
-        overrides[k] = ast.literal_eval(v)
-    jobs = [(args.robot, st, int(sd), float(vx), overrides, args.seconds) for vx in args.speeds.split(",")
+    settings = overrides(args.robot, args.settings)
+    jobs = [(args.robot, st, int(sd), float(vx), settings, args.seconds) for vx in args.speeds.split(",")
             for st in ("S1", "S3") for sd in args.seeds.split(",")]
     falls = 0
     with ProcessPoolExecutor(args.workers) as ex:

@@ -29,7 +29,6 @@ Eigen::Vector3d damped_leg_solve(const Eigen::Matrix3d& J, const Eigen::Vector3d
 void range_aware_solve(const Eigen::Matrix3d& J, const Eigen::Vector3d& rhs, const std::vector<int>& leg,
                        const Vector& q_ref, const Vector& lo, const Vector& hi, const SwingJointRange& o,
                        double P, double dt, Eigen::Vector3d& qdot) {
-  const double margin = o.margin;
   Eigen::Vector3d held = Eigen::Vector3d::Zero();
   bool is_held[3] = {false, false, false};
   for (int pass = 0; pass < 3; ++pass) {
@@ -37,7 +36,7 @@ void range_aware_solve(const Eigen::Matrix3d& J, const Eigen::Vector3d& rhs, con
     for (int k = 0; k < 3; ++k) {
       if (is_held[k]) continue;
       const int j = leg[k];
-      const double m = std::min(margin, 0.25 * (hi(j) - lo(j)));
+      const double m = std::min(o.margin, 0.25 * (hi(j) - lo(j)));
       const double a = lo(j) + m, b = hi(j) - m;
       // The fastest outward (slowest inward) rate allowed: to the bound this tick, or, beyond
       // it, back at gain P.

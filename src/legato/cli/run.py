@@ -179,7 +179,9 @@ def run_command(args) -> int:
 
 def exit_status(summary: dict) -> int:
     """1 when the run fell, failed (MuJoCo) or the supervisor sent the controller to a safe mode."""
-    return 1 if summary["fell"] or summary.get("failed") or summary.get("safe_mode") else 0
+    from legato.eval.summary import run_failed
+
+    return 1 if run_failed(summary) else 0
 
 
 def _run_viewer(sim, schedule, args) -> int:  # pragma: no cover - needs a display

@@ -160,11 +160,11 @@ def crossed_staircase(log, terrain) -> bool:
 
 
 def _fell(log) -> bool:
-    """A fall (MuJoCo's ground truth), a failed run, or the supervisor in a safe mode: a trip
-    lowers the robot in Damping, and it may sit for many seconds before its trunk touches (the
-    long run's seed 47, HyQ S1: tripped on height_collapse at 10.7 s, trunk down at 30.9 s)."""
-    s = log.summary
-    return bool(s["fell"] or s.get("failed") or s.get("safe_mode"))
+    """A fall, a failed run, or a safety trip (summary.run_failed; the long run's seed 47, HyQ S1,
+    tripped on height_collapse at 10.7 s and its trunk touched at 30.9 s)."""
+    from legato.eval.summary import run_failed
+
+    return run_failed(log.summary)
 
 
 def _fall_time(log) -> float | None:

@@ -18,6 +18,13 @@ FALL_TILT_RAD = 1.0
 END_STOP_RAD = 0.01
 
 
+def run_failed(summary: dict) -> bool:
+    """The run fell (MuJoCo's ground truth), failed (MuJoCo), or the supervisor sent the controller
+    to a safe mode: a trip lowers the robot in Damping, whose trunk may touch the ground many
+    seconds later or, in a short run, never (`legato run`'s exit status, the battery's failures)."""
+    return bool(summary["fell"] or summary.get("failed") or summary.get("safe_mode"))
+
+
 def joint_ranges(model, names) -> np.ndarray:
     """(n, 2) [lower, upper] of a MuJoCo model's joints by name (+-inf where a joint has no
     limit), in the order given."""
