@@ -301,3 +301,34 @@ def test_torque_limits_are_released_after_a_push_and_only_then():
     assert off.released_ticks == 0
     with pytest.raises(errors.InvalidParameterError, match="torque_limits_release_error"):
         make_locomotion("hyq", torque_limits_release_error=-0.1)
+
+
+@pytest.mark.parametrize(("seed", "stack", "old_fall_s"), [(43, "S3", 7.0), (47, "S1", 10.7)])
+def test_lift_offs_follow_the_schedule_through_fast_command_changes(seed, stack, old_fall_s):
+    """The long run's quickest falls with the former lift-off wait (0.1 s until the staying legs
+    had detected contacts; README, "The long run"): at the envelope's corner a contact flickering
+    on a loaded leg held the trot's pair down, all four feet stood while the trunk moved on, the
+    stance legs reached their end stops and HyQ fell (seed 43, S3) or the supervisor tripped on
+    the trunk's height (seed 47, S1). With HyQ's profile (no wait, as in the paper) both walk.
+    ANYmal C keeps the wait (slippery floors)."""
+    from legato.eval.robustness import long_commands
+    from legato.eval.summary import run_failed
+    from legato.locomotion import make_locomotion
+    from legato.robots import load_robot
+    from legato.sim.runner import SensorNoise
+
+    assert make_locomotion("hyq").parameters.liftoff_support_wait == 0.0
+    assert make_locomotion("anymal_c").parameters.liftoff_support_wait == 0.1
+    cmds = long_commands("hyq", seed, 600.0)
+    noise = SensorNoise.realistic(load_robot("hyq")[0])
+    summaries = {}
+    for wait in (0.0, 0.1):
+        ctrl = make_locomotion("hyq", stack=stack, liftoff_support_wait=wait)
+        log = Simulation("hyq", ctrl, seed=seed, noise=noise).run(old_fall_s + 4.0, CommandSchedule(cmds))
+        summaries[wait] = log.summary
+    old = summaries[0.1]
+    assert run_failed(old), "the former wait no longer fails here: the test lost its reproducer"
+    t_old = min(t for t in (old.get("fall_time_s"), old.get("safe_mode_time_s")) if t is not None)
+    assert abs(t_old - old_fall_s) < 1.0, t_old
+    new = summaries[0.0]
+    assert not run_failed(new), (new.get("fall_time_s"), new.get("safe_mode_reason"))

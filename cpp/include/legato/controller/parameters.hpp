@@ -99,7 +99,8 @@ struct LocomotionParameters {
   double liftoff_min_stance_fraction = 0.5;
   /// A lift-off waits, up to this long [s], until the legs that stay (min_stance_legs, or the
   /// gait's support) have detected contacts: a leg that touched down by the time-out or bounced
-  /// off its touch-down holds no weight yet. 0: lift-offs follow the schedule only.
+  /// off its touch-down holds no weight yet. 0: lift-offs follow the schedule only (as in the
+  /// paper; HyQ's profile, whose long random-command run fell three times as often with the wait).
   double liftoff_support_wait = 0.1;
   /// A lift-off that would leave two legs in stance waits unless they are a pair of the gait (legs
   /// of one lift-off phase: a trot's diagonal). A late touch-down that delays one leg of a pair
