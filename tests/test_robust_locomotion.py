@@ -311,8 +311,7 @@ def test_lift_offs_follow_the_schedule_through_fast_command_changes(seed, stack,
     stance legs reached their end stops and HyQ fell (seed 43, S3) or the supervisor tripped on
     the trunk's height (seed 47, S1). With HyQ's profile (no wait, as in the paper) both walk.
     ANYmal C keeps the wait (slippery floors)."""
-    from legato.eval.robustness import long_commands
-    from legato.eval.summary import run_failed
+    from legato.eval.robustness import _fall_time, _fell, long_commands
     from legato.locomotion import make_locomotion
     from legato.robots import load_robot
     from legato.sim.runner import SensorNoise
@@ -321,14 +320,10 @@ def test_lift_offs_follow_the_schedule_through_fast_command_changes(seed, stack,
     assert make_locomotion("anymal_c").parameters.liftoff_support_wait == 0.1
     cmds = long_commands("hyq", seed, 600.0)
     noise = SensorNoise.realistic(load_robot("hyq")[0])
-    summaries = {}
+    logs = {}
     for wait in (0.0, 0.1):
         ctrl = make_locomotion("hyq", stack=stack, liftoff_support_wait=wait)
-        log = Simulation("hyq", ctrl, seed=seed, noise=noise).run(old_fall_s + 4.0, CommandSchedule(cmds))
-        summaries[wait] = log.summary
-    old = summaries[0.1]
-    assert run_failed(old), "the former wait no longer fails here: the test lost its reproducer"
-    t_old = min(t for t in (old.get("fall_time_s"), old.get("safe_mode_time_s")) if t is not None)
-    assert abs(t_old - old_fall_s) < 1.0, t_old
-    new = summaries[0.0]
-    assert not run_failed(new), (new.get("fall_time_s"), new.get("safe_mode_reason"))
+        logs[wait] = Simulation("hyq", ctrl, seed=seed, noise=noise).run(old_fall_s + 4.0, CommandSchedule(cmds))
+    assert _fell(logs[0.1]), "the former wait no longer fails here: the test lost its reproducer"
+    assert abs(_fall_time(logs[0.1]) - old_fall_s) < 1.0, _fall_time(logs[0.1])
+    assert not _fell(logs[0.0]), (_fall_time(logs[0.0]), logs[0.0].summary.get("safe_mode_reason"))

@@ -34,8 +34,7 @@ void JointAccelerationBounds::set_end_stops(double tolerance) {
                                 std::to_string(tolerance));
   }
   end_stop_tolerance_ = tolerance;
-  lower_.segment(6, limits_.size()) = -limits_;
-  upper_.segment(6, limits_.size()) = limits_;
+  set_limits(limits_);  // Eq. 12's bounds until the next update
 }
 
 void JointAccelerationBounds::update(const RobotModel& model, const ContactSet&) {
