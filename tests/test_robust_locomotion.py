@@ -327,3 +327,31 @@ def test_lift_offs_follow_the_schedule_through_fast_command_changes(seed, stack,
     assert _fell(logs[0.1]), "the former wait no longer fails here: the test lost its reproducer"
     assert abs(_fall_time(logs[0.1]) - old_fall_s) < 1.0, _fall_time(logs[0.1])
     assert not _fell(logs[0.0]), (_fall_time(logs[0.0]), logs[0.0].summary.get("safe_mode_reason"))
+
+
+def test_a_trot_never_stops_stepping_on_two_ready_legs_of_different_pairs():
+    """HyQ's long run, seed 71 (README, "The long run"): after a late touch-down split the trot's
+    pairs, LF and LH became ready on the same tick while RF and RH stood. Together they would
+    have left two legs of one side, so with the pair rule neither lifted, ever: all four feet
+    stood from 98.6 s while the yaw reference turned on, and HyQ fell at 99.6 s. Now the longest
+    pending of them lifts alone; the trot goes on (cpp/tests/test_leg_state_machine.cpp has the
+    state machine's own case)."""
+    from legato.eval.robustness import _fell, long_commands
+    from legato.locomotion import make_locomotion
+    from legato.robots import load_robot
+    from legato.sim.runner import SensorNoise
+
+    ctrl = make_locomotion("hyq", stack="S1")
+    log = Simulation("hyq", ctrl, seed=71, noise=SensorNoise.realistic(load_robot("hyq")[0])).run(
+        102.0, CommandSchedule(long_commands("hyq", 71, 600.0)))
+    assert not _fell(log), log.summary.get("fall_time_s")
+    t = log.t - 3.0  # walking time (after the stand-up)
+    swing = np.array([log.column("controller", f"leg_phase_{i}") for i in range(4)]).any(axis=0)
+    k0, k1 = np.searchsorted(t, 98.0), np.searchsorted(t, 102.0)
+    # The longest stretch with all four feet in stance: 0.11 s here, 0.12 s in the 95 s before
+    # (a late pair's wait); the former run stood from 98.6 s until it fell.
+    longest = run = 0
+    for k in range(k0, k1):
+        run = 0 if swing[k] else run + 1
+        longest = max(longest, run)
+    assert longest * 1e-3 < 0.3, longest

@@ -3,6 +3,7 @@
 // does not end a swing), a lift-off waits for the staying legs' contacts up to support_wait_max,
 // and a trigger that finds its leg not ready is dropped when queue_unready is false.
 #include <cstdio>
+#include <initializer_list>
 #include <vector>
 
 #include "legato/gait/leg_state_machine.hpp"
@@ -163,6 +164,51 @@ void a_split_pair_never_leaves_one_side_standing() {
   }
 }
 
+void two_pending_legs_of_different_pairs_do_not_wait_for_each_other() {
+  // Seen in HyQ's ten-minute run (seed 71, 98.6 s): RH swung alone (a late touch-down had split
+  // the pairs), LH was pending and ready but could not go (LF and RF would stay); RH landed on
+  // the tick LF's turn came (RH's turn, in swing, dropped). Then all four stood with LF and LH
+  // ready: together they would leave RF and RH, the two right legs, so neither lifted, for ever,
+  // while the trunk was driven on. Now LH, pending the longest, lifts alone (three legs stay)
+  // and LF waits for it.
+  const std::vector<double> trot{0.0, 0.5, 0.5, 0.0};
+  const double f_sw = 2.0, T_st = 0.4;  // min stance 0.2 s
+  legato::LegTransitionRules rules;
+  rules.liftoff_phase = &trot;
+  legato::LegStateMachines legs(4);
+  Recorder rec;
+  bool contact[4] = {true, true, true, true};
+  auto tick = [&](std::initializer_list<int> triggered) {
+    Eigen::VectorXi trig = Eigen::VectorXi::Zero(4);
+    for (const int i : triggered) trig(i) = 1;
+    for (int i = 0; i < 4; ++i) legs.set_contact(i, contact[i], kDt);
+    legs.advance_clocks(kDt);
+    legs.step(kDt, f_sw, T_st, trig, true, rules, rec);
+  };
+  auto swinging = [&](int i) { return legs[i].phase == legato::LegPhase::Swing; };
+  legs.advance_clocks(1.0);
+  contact[3] = false;
+  tick({3});
+  check(swinging(3), "RH lifts off alone (three legs stay)");
+  for (int k = 0; k < 50; ++k) tick({});
+  tick({2});
+  check(!swinging(2) && legs[2].pending, "LH pending: it would leave LF and RF");
+  for (int k = 0; k < 250; ++k) tick({});
+  contact[3] = true;
+  tick({0, 3});  // RH lands on the tick LF's (and its own) turn comes
+  check(!swinging(3) && !legs[3].pending, "RH down, its turn dropped");
+  check(legs[0].pending, "LF pending: LF and LH are ready together");
+  contact[2] = false;  // LH, once up, swings on
+  bool lf_up = swinging(0), lh_up = swinging(2);
+  for (int k = 0; k < 300; ++k) {
+    tick({});
+    lf_up = lf_up || swinging(0);
+    lh_up = lh_up || swinging(2);
+  }
+  check(lh_up, "LH, pending the longest, lifts off alone");
+  check(!lf_up, "LF waits while LH swings (RF and RH would stay)");
+}
+
 }  // namespace
 
 int main() {
@@ -170,6 +216,7 @@ int main() {
   liftoff_waits_for_the_supporting_contacts();
   an_unready_trigger_is_dropped_when_asked();
   a_split_pair_never_leaves_one_side_standing();
+  two_pending_legs_of_different_pairs_do_not_wait_for_each_other();
   if (failures == 0) std::printf("leg state machine: all checks passed\n");
   return failures == 0 ? 0 : 1;
 }

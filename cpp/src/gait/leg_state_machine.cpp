@@ -1,5 +1,6 @@
 #include "legato/gait/leg_state_machine.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -67,8 +68,12 @@ void LegStateMachines::step(double dt, double swing_frequency, double stance_tim
         handler.on_touchdown(i, timed_out);
       }
     } else if (triggers(i) && (queue_unready || l.time_in_phase >= min_stance)) {
+      if (!l.pending) l.pending_time = 0.0;
       l.pending = true;
     }
+  }
+  for (auto& l : legs_) {
+    if (l.pending) l.pending_time += dt;
   }
   // Fig. 5: Stance -> Swing on the scheduler's trigger, once the leg has stood for (at least a
   // fraction of) its stance time: a late touch-down delays the lift-off instead of skipping it.
@@ -76,43 +81,80 @@ void LegStateMachines::step(double dt, double swing_frequency, double stance_tim
   auto ready = [&](const LegState& l) {
     return l.phase == LegPhase::Stance && l.pending && scheduler_running && l.time_in_phase >= min_stance;
   };
-  int stance = 0, n_ready = 0, supporting = 0;
-  bool waited_enough = false;
-  for (const auto& l : legs_) {
-    const bool r = ready(l);
-    stance += l.phase == LegPhase::Stance ? 1 : 0;
-    n_ready += r ? 1 : 0;
-    supporting += l.phase == LegPhase::Stance && !r && l.contact ? 1 : 0;
-    waited_enough = waited_enough || (r && l.waited >= rules.support_wait_max);
-  }
-  // The legs that stay must stand on the ground, not only be scheduled to: a leg that touched
-  // down by the time-out, or bounced off its touch-down, holds no weight yet.
-  const bool supported = supporting >= rules.min_stance_legs || waited_enough;
-  bool paired = true;  // the support left is the gait's own (see LegTransitionRules::liftoff_phase)
-  if (rules.liftoff_phase != nullptr && n_ready > 0 && stance - n_ready == 2 &&
-      static_cast<int>(rules.liftoff_phase->size()) == n) {
-    int a = -1, b = -1;
+  // Whether the legs of `lift` (a bit mask) may lift off: enough legs stay, and two that stay
+  // are a pair of the gait (see LegTransitionRules::liftoff_phase). `supported`: the legs that
+  // stay stand on the ground, not only are scheduled to (a leg that touched down by the
+  // time-out, or bounced off its touch-down, holds no weight yet), or a lifting leg has waited
+  // support_wait_max for that.
+  auto may_lift = [&](unsigned lift, bool& supported) {
+    int stay = 0, on_ground = 0, a = -1, b = -1;
+    bool waited_enough = false;
     for (int i = 0; i < n; ++i) {
-      if (legs_[i].phase != LegPhase::Stance || ready(legs_[i])) continue;
-      (a < 0 ? a : b) = i;
-    }
-    paired = std::abs((*rules.liftoff_phase)[a] - (*rules.liftoff_phase)[b]) < 1e-9;
-  }
-  if (n_ready > 0 && stance - n_ready >= rules.min_stance_legs && paired) {
-    for (int i = 0; i < n; ++i) {
-      LegState& l = legs_[i];
-      if (!ready(l)) continue;
-      if (!supported) {
-        l.waited += dt;
+      const LegState& l = legs_[i];
+      if (l.phase != LegPhase::Stance) continue;
+      if ((lift >> i) & 1u) {
+        waited_enough = waited_enough || l.waited >= rules.support_wait_max;
         continue;
       }
-      l.phase = LegPhase::Swing;
-      l.s = 0.0;
-      l.time_in_phase = 0.0;
-      l.pending = false;
-      l.waited = 0.0;
-      handler.on_liftoff(i);
+      ++stay;
+      on_ground += l.contact ? 1 : 0;
+      (a < 0 ? a : b) = i;
     }
+    if (stay < rules.min_stance_legs) return false;
+    if (rules.liftoff_phase != nullptr && stay == 2 && static_cast<int>(rules.liftoff_phase->size()) == n &&
+        std::abs((*rules.liftoff_phase)[a] - (*rules.liftoff_phase)[b]) >= 1e-9) {
+      return false;
+    }
+    supported = on_ground >= rules.min_stance_legs || waited_enough;
+    return true;
+  };
+  unsigned all_ready = 0;
+  for (int i = 0; i < n; ++i) {
+    if (ready(legs_[i])) all_ready |= 1u << i;
+  }
+  unsigned lift = 0;
+  bool supported = false;
+  if (all_ready != 0 && !may_lift(all_ready, supported)) {
+    // The ready legs of one lift-off phase that may lift alone, the longest pending first.
+    unsigned best = 0;
+    double best_time = -1.0;
+    for (int i = 0; i < n; ++i) {
+      if (!((all_ready >> i) & 1u)) continue;
+      unsigned group = 0;
+      double oldest = 0.0;
+      for (int j = 0; j < n; ++j) {
+        const bool same = j == i || (rules.liftoff_phase != nullptr && static_cast<int>(rules.liftoff_phase->size()) == n &&
+                                     std::abs((*rules.liftoff_phase)[i] - (*rules.liftoff_phase)[j]) < 1e-9);
+        if (same && ((all_ready >> j) & 1u)) {
+          group |= 1u << j;
+          oldest = std::max(oldest, legs_[j].pending_time);
+        }
+      }
+      bool s = false;
+      if (group != best && oldest > best_time && may_lift(group, s)) {
+        best = group;
+        best_time = oldest;
+        supported = s;
+      }
+    }
+    lift = best;
+  } else {
+    lift = all_ready;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (!((lift >> i) & 1u)) continue;
+    LegState& l = legs_[i];
+    if (!supported) {
+      l.waited += dt;
+      continue;
+    }
+    l.phase = LegPhase::Swing;
+    l.s = 0.0;
+    l.time_in_phase = 0.0;
+    l.pending = false;
+    l.pending_time = 0.0;
+    l.waited = 0.0;
+    handler.on_liftoff(i);
   }
   if (!scheduler_running) {
     for (auto& l : legs_) {

@@ -18,6 +18,7 @@ struct LegState {
   bool contact = false;        ///< contact detected this tick (the estimator's)
   double contact_time = 0.0;   ///< [s] the contact has been detected without a break
   bool pending = false;        ///< a lift-off trigger waits for the leg to be ready
+  double pending_time = 0.0;   ///< [s] since that trigger
   double waited = 0.0;         ///< [s] ready to lift off, held back by the support rule
   double since_touchdown = 0.0;  ///< [s], for the loading ramp (Sec. 4.2); infinite: loaded
 };
@@ -77,6 +78,11 @@ class LegStateMachines {
   /// min_stance_legs of those have a detected contact. No trigger is kept while the scheduler is
   /// stopped, nor, unless `queue_unready`, one that finds its leg not ready yet (during a new
   /// gait's first cycle: the leg takes its turn in the next cycle instead of out of order).
+  /// When the pending legs cannot lift together (too few legs, or a non-pair of two, would stay),
+  /// the group of them that shares a lift-off phase (each leg its own group without
+  /// liftoff_phase) and can lift alone does, the longest pending first: two pending legs of
+  /// different pairs (LF and LH of a trot whose pairs a late touch-down split) would otherwise
+  /// wait for each other for ever while all four feet stand.
   /// `handler` hears every transition.
   void step(double dt, double swing_frequency, double stance_time,
             const Eigen::Ref<const Eigen::VectorXi>& triggers, bool scheduler_running,
