@@ -111,6 +111,7 @@ void bind_controller(nb::module_& m) {
       .def_rw("max_stance_lag", &P::max_stance_lag)
       .def_rw("center_footholds_on_com", &P::center_footholds_on_com)
       .def_rw("liftoff_keep_pairs", &P::liftoff_keep_pairs)
+      .def_rw("liftoff_queue_in_swing", &P::liftoff_queue_in_swing)
       .def_rw("heading_rate_filter_time", &P::heading_rate_filter_time)
       .def_rw("stance_kp", &P::stance_kp)
       .def_rw("stance_kd", &P::stance_kd)

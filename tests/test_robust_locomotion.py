@@ -355,3 +355,27 @@ def test_a_trot_never_stops_stepping_on_two_ready_legs_of_different_pairs():
         run = 0 if swing[k] else run + 1
         longest = max(longest, run)
     assert longest * 1e-3 < 0.3, longest
+
+
+def test_a_late_leg_keeps_its_turn():
+    """HyQ's long run, seed 51 (README, "The long run"): with a turn that came while its leg
+    still swung (a late touch-down) dropped, the trot's pairs ran up to half a cycle behind their
+    turns through a fast command (0.94 m/s after a reversal), a hind leg reached its HFE and KFE
+    stops in stance, its swing never left them and HyQ fell at 59.8 s. Kept
+    (`liftoff_queue_in_swing`), the late leg lifts off once it has stood its minimum stance, and
+    the run walks on (cpp/tests/test_leg_state_machine.cpp has the state machine's case)."""
+    from legato.eval.robustness import _fall_time, _fell, long_commands
+    from legato.locomotion import make_locomotion
+    from legato.robots import load_robot
+    from legato.sim.runner import SensorNoise
+
+    assert make_locomotion("hyq").parameters.liftoff_queue_in_swing
+    cmds = long_commands("hyq", 51, 600.0)
+    noise = SensorNoise.realistic(load_robot("hyq")[0])
+    logs = {}
+    for keep in (False, True):
+        ctrl = make_locomotion("hyq", stack="S1", liftoff_queue_in_swing=keep)
+        logs[keep] = Simulation("hyq", ctrl, seed=51, noise=noise).run(62.0, CommandSchedule(cmds))
+    assert _fell(logs[False]), "the dropped turn no longer fails here: the test lost its reproducer"
+    assert abs(_fall_time(logs[False]) - 59.8) < 1.0, _fall_time(logs[False])
+    assert not _fell(logs[True]), _fall_time(logs[True])

@@ -209,6 +209,55 @@ void two_pending_legs_of_different_pairs_do_not_wait_for_each_other() {
   check(!lf_up, "LF waits while LH swings (RF and RH would stay)");
 }
 
+void a_turn_that_finds_its_leg_swinging_waits_for_it() {
+  // LF+RH lift off; LF lands in time, RH swings on (a late touch-down) when their next turn
+  // comes. Dropped, RH's turn leaves it standing a whole cycle after it lands; kept
+  // (queue_in_swing), RH lifts off once it has stood min_stance_fraction of its stance.
+  const std::vector<double> trot{0.0, 0.5, 0.5, 0.0};
+  const double f_sw = 2.0, T_st = 0.4;  // min stance 0.2 s
+  for (const bool keep : {false, true}) {
+    legato::LegTransitionRules rules;
+    rules.liftoff_phase = &trot;
+    rules.queue_in_swing = keep;
+    legato::LegStateMachines legs(4);
+    Recorder rec;
+    bool contact[4] = {true, true, true, true};
+    auto tick = [&](std::initializer_list<int> triggered) {
+      Eigen::VectorXi trig = Eigen::VectorXi::Zero(4);
+      for (const int i : triggered) trig(i) = 1;
+      for (int i = 0; i < 4; ++i) legs.set_contact(i, contact[i], kDt);
+      legs.advance_clocks(kDt);
+      legs.step(kDt, f_sw, T_st, trig, true, rules, rec);
+    };
+    auto swinging = [&](int i) { return legs[i].phase == legato::LegPhase::Swing; };
+    legs.advance_clocks(1.0);
+    contact[0] = contact[3] = false;
+    tick({0, 3});
+    check(swinging(0) && swinging(3), "LF+RH lift off");
+    for (int k = 0; k < 300; ++k) tick({});
+    contact[0] = true;  // LF lands at s = 0.6; RH swings on
+    for (int k = 0; k < 250; ++k) tick({});
+    check(!swinging(0) && swinging(3), "LF down, RH late");
+    contact[0] = false;  // LF, once up again, swings on
+    tick({0, 3});        // their next turn
+    check(swinging(0), "LF lifts off (RF and LH stay)");
+    check(legs[3].pending == keep, keep ? "RH's turn kept" : "RH's turn dropped");
+    contact[3] = true;  // RH lands
+    tick({});
+    check(!swinging(3), "RH down");
+    int lifted_after = -1;
+    for (int k = 1; k < 400 && lifted_after < 0; ++k) {
+      tick({});
+      if (swinging(3)) lifted_after = k;
+    }
+    if (keep) {
+      check(lifted_after >= 199 && lifted_after <= 202, "RH lifts off 0.2 s after its touch-down");
+    } else {
+      check(lifted_after < 0, "RH waits for its next turn");
+    }
+  }
+}
+
 }  // namespace
 
 int main() {
@@ -217,6 +266,7 @@ int main() {
   an_unready_trigger_is_dropped_when_asked();
   a_split_pair_never_leaves_one_side_standing();
   two_pending_legs_of_different_pairs_do_not_wait_for_each_other();
+  a_turn_that_finds_its_leg_swinging_waits_for_it();
   if (failures == 0) std::printf("leg state machine: all checks passed\n");
   return failures == 0 ? 0 : 1;
 }

@@ -391,7 +391,8 @@ void LocomotionController::step_gait() {
                                  params_.touchdown_timeout_phase,
                                  params_.liftoff_min_stance_fraction, support,
                                  params_.liftoff_support_wait,
-                                 params_.liftoff_keep_pairs ? &scheduler_.gait().liftoff_phase : nullptr};
+                                 params_.liftoff_keep_pairs ? &scheduler_.gait().liftoff_phase : nullptr,
+                                 params_.liftoff_queue_in_swing};
   // In a new gait's first cycle, a leg not ready for its trigger waits for its next turn: queued,
   // it would lift out of the new gait's order (after a trot, a crawl's two left legs in a row).
   const bool queue = scheduler_.cycles_since_change() > 0;

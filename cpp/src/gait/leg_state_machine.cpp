@@ -67,6 +67,13 @@ void LegStateMachines::step(double dt, double swing_frequency, double stance_tim
         if (timed_out) ++late_touchdowns_;
         handler.on_touchdown(i, timed_out);
       }
+      // A turn that comes while the leg still swings (a late touch-down) waits for it, as one
+      // that finds it in stance too short does: dropped, it split the pair whose partner was
+      // down in time (the partner lifted alone, the leg a cycle later).
+      if (rules.queue_in_swing && triggers(i) && queue_unready) {
+        if (!l.pending) l.pending_time = 0.0;
+        l.pending = true;
+      }
     } else if (triggers(i) && (queue_unready || l.time_in_phase >= min_stance)) {
       if (!l.pending) l.pending_time = 0.0;
       l.pending = true;

@@ -107,6 +107,11 @@ struct LocomotionParameters {
   /// otherwise lets its partner lift alone, and the next lift-offs leave two legs of one side
   /// (README, Robustness, "The long run"). False: the count of legs only.
   bool liftoff_keep_pairs = true;
+  /// A lift-off trigger that finds its leg still swinging (a late touch-down) is kept: the leg
+  /// lifts off once it has stood liftoff_min_stance_fraction of its stance, with its pair. False:
+  /// the trigger is dropped, the leg's partner lifts alone and the leg a cycle later (the pairs
+  /// split; README, Robustness, "The long run").
+  bool liftoff_queue_in_swing = true;
   /// Eq. 18 with the inertial term (footnote 12), from filtered encoder and gyro differences.
   bool contact_estimator_acceleration = true;
   double acceleration_filter_time = 0.01;  ///< its low-pass time constant [s]

@@ -40,6 +40,10 @@ struct LegTransitionRules {
   /// legs in stance waits unless the two share a lift-off phase: the pair the gait stands on (a
   /// trot's diagonal), not two legs of a pair split by a late touch-down (two legs of one side).
   const std::vector<double>* liftoff_phase = nullptr;
+  /// A trigger that finds its leg swinging (a late touch-down) is kept: the leg lifts off once it
+  /// has stood min_stance_fraction of its stance after the touch-down. False: it is dropped and
+  /// the leg waits for its next turn, a cycle later (its partner, down in time, lifts alone).
+  bool queue_in_swing = false;
 };
 
 /// What the controller does at each transition, called in leg order as it happens.
@@ -75,7 +79,8 @@ class LegStateMachines {
   /// (`late_touchdowns` counts those). Stance legs triggered by the scheduler become pending;
   /// pending legs that have stood for min_stance_fraction of stance_time [s] lift off together,
   /// if at least min_stance_legs stay on the ground, and (for up to support_wait_max) at least
-  /// min_stance_legs of those have a detected contact. No trigger is kept while the scheduler is
+  /// min_stance_legs of those have a detected contact. A trigger that finds its leg swinging is
+  /// kept only with queue_in_swing (and queue_unready). No trigger is kept while the scheduler is
   /// stopped, nor, unless `queue_unready`, one that finds its leg not ready yet (during a new
   /// gait's first cycle: the leg takes its turn in the next cycle instead of out of order).
   /// When the pending legs cannot lift together (too few legs, or a non-pair of two, would stay),
