@@ -123,7 +123,10 @@ def test_anymal_holds_its_top_speed_for_20_s(tmp_path):
     base = (legato.robots._HERE / "anymal_c.toml").read_text()
     assert re.search(r"^fast_duty_factor = 0.6$", base, flags=re.M)
     former = tmp_path / "anymal_c.toml"
-    former.write_text(re.sub(r"^fast_duty_factor = .*$", "fast_duty_factor = 0.55", base, flags=re.M))
+    former_text = re.sub(r"^fast_duty_factor = .*$", "fast_duty_factor = 0.55", base, flags=re.M)
+    # ...and the lift-off rule of its time: since a late leg keeps its turn (README, "A late leg
+    # keeps its turn") the former timing holds this run too.
+    former.write_text(former_text.replace("[locomotion]\n", "[locomotion]\nliftoff_queue_in_swing = false\n", 1))
     out = {}
     for name, robot in (("default", "anymal_c"), ("df 0.55", str(former))):
         sim = Simulation(robot, stack="S1", seed=3)

@@ -322,7 +322,9 @@ def test_lift_offs_follow_the_schedule_through_fast_command_changes(seed, stack,
     noise = SensorNoise.realistic(load_robot("hyq")[0])
     logs = {}
     for wait in (0.0, 0.1):
-        ctrl = make_locomotion("hyq", stack=stack, liftoff_support_wait=wait)
+        # The wait with the lift-off rule of its time: since a late leg keeps its turn (README, "A
+        # late leg keeps its turn") the wait walks these two runs too.
+        ctrl = make_locomotion("hyq", stack=stack, liftoff_support_wait=wait, liftoff_queue_in_swing=wait == 0.0)
         logs[wait] = Simulation("hyq", ctrl, seed=seed, noise=noise).run(old_fall_s + 4.0, CommandSchedule(cmds))
     assert _fell(logs[0.1]), "the former wait no longer fails here: the test lost its reproducer"
     assert abs(_fall_time(logs[0.1]) - old_fall_s) < 1.0, _fall_time(logs[0.1])
