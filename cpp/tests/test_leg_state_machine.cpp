@@ -164,6 +164,31 @@ void a_split_pair_never_leaves_one_side_standing() {
   }
 }
 
+/// A trot's four legs (LF+RH, RF+LH) driven tick by tick: each leg's contact flag, the turns
+/// given per tick; swing frequency 2 Hz, stance 0.4 s (min stance 0.2 s). Every leg starts in
+/// stance, having stood long enough.
+struct TrotLegs {
+  std::vector<double> phases{0.0, 0.5, 0.5, 0.0};
+  legato::LegTransitionRules rules;
+  legato::LegStateMachines legs{4};
+  Recorder rec;
+  bool contact[4] = {true, true, true, true};
+  TrotLegs() {
+    rules.liftoff_phase = &phases;
+    legs.advance_clocks(1.0);
+  }
+  TrotLegs(const TrotLegs&) = delete;  // rules points at phases
+  TrotLegs& operator=(const TrotLegs&) = delete;
+  void tick(std::initializer_list<int> triggered) {
+    Eigen::VectorXi trig = Eigen::VectorXi::Zero(4);
+    for (const int i : triggered) trig(i) = 1;
+    for (int i = 0; i < 4; ++i) legs.set_contact(i, contact[i], kDt);
+    legs.advance_clocks(kDt);
+    legs.step(kDt, 2.0, 0.4, trig, true, rules, rec);
+  }
+  bool swinging(int i) const { return legs[i].phase == legato::LegPhase::Swing; }
+};
+
 void two_pending_legs_of_different_pairs_do_not_wait_for_each_other() {
   // Seen in HyQ's ten-minute run (seed 71, 98.6 s): RH swung alone (a late touch-down had split
   // the pairs), LH was pending and ready but could not go (LF and RF would stay); RH landed on
@@ -171,22 +196,11 @@ void two_pending_legs_of_different_pairs_do_not_wait_for_each_other() {
   // ready: together they would leave RF and RH, the two right legs, so neither lifted, for ever,
   // while the trunk was driven on. Now LH, pending the longest, lifts alone (three legs stay)
   // and LF waits for it.
-  const std::vector<double> trot{0.0, 0.5, 0.5, 0.0};
-  const double f_sw = 2.0, T_st = 0.4;  // min stance 0.2 s
-  legato::LegTransitionRules rules;
-  rules.liftoff_phase = &trot;
-  legato::LegStateMachines legs(4);
-  Recorder rec;
-  bool contact[4] = {true, true, true, true};
-  auto tick = [&](std::initializer_list<int> triggered) {
-    Eigen::VectorXi trig = Eigen::VectorXi::Zero(4);
-    for (const int i : triggered) trig(i) = 1;
-    for (int i = 0; i < 4; ++i) legs.set_contact(i, contact[i], kDt);
-    legs.advance_clocks(kDt);
-    legs.step(kDt, f_sw, T_st, trig, true, rules, rec);
-  };
-  auto swinging = [&](int i) { return legs[i].phase == legato::LegPhase::Swing; };
-  legs.advance_clocks(1.0);
+  TrotLegs t;
+  auto& legs = t.legs;
+  auto& contact = t.contact;
+  auto tick = [&](std::initializer_list<int> triggered) { t.tick(triggered); };
+  auto swinging = [&](int i) { return t.swinging(i); };
   contact[3] = false;
   tick({3});
   check(swinging(3), "RH lifts off alone (three legs stay)");
@@ -213,24 +227,13 @@ void a_turn_that_finds_its_leg_swinging_waits_for_it() {
   // LF+RH lift off; LF lands in time, RH swings on (a late touch-down) when their next turn
   // comes. Dropped, RH's turn leaves it standing a whole cycle after it lands; kept
   // (queue_in_swing), RH lifts off once it has stood min_stance_fraction of its stance.
-  const std::vector<double> trot{0.0, 0.5, 0.5, 0.0};
-  const double f_sw = 2.0, T_st = 0.4;  // min stance 0.2 s
   for (const bool keep : {false, true}) {
-    legato::LegTransitionRules rules;
-    rules.liftoff_phase = &trot;
-    rules.queue_in_swing = keep;
-    legato::LegStateMachines legs(4);
-    Recorder rec;
-    bool contact[4] = {true, true, true, true};
-    auto tick = [&](std::initializer_list<int> triggered) {
-      Eigen::VectorXi trig = Eigen::VectorXi::Zero(4);
-      for (const int i : triggered) trig(i) = 1;
-      for (int i = 0; i < 4; ++i) legs.set_contact(i, contact[i], kDt);
-      legs.advance_clocks(kDt);
-      legs.step(kDt, f_sw, T_st, trig, true, rules, rec);
-    };
-    auto swinging = [&](int i) { return legs[i].phase == legato::LegPhase::Swing; };
-    legs.advance_clocks(1.0);
+    TrotLegs t;
+    t.rules.queue_in_swing = keep;
+    auto& legs = t.legs;
+    auto& contact = t.contact;
+    auto tick = [&](std::initializer_list<int> triggered) { t.tick(triggered); };
+    auto swinging = [&](int i) { return t.swinging(i); };
     contact[0] = contact[3] = false;
     tick({0, 3});
     check(swinging(0) && swinging(3), "LF+RH lift off");
