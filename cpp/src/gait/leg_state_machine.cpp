@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "legato/core/errors.hpp"
 
 namespace legato {
 
@@ -12,7 +15,17 @@ constexpr double kLoaded = std::numeric_limits<double>::infinity();  // touched 
 
 const char* to_string(LegPhase phase) { return phase == LegPhase::Stance ? "stance" : "swing"; }
 
-LegStateMachines::LegStateMachines(int n_legs) : legs_(n_legs), stance_(n_legs, true) {
+namespace {
+int checked_leg_count(int n_legs) {
+  if (n_legs < 1 || n_legs > 32) {  // step() keeps sets of legs as 32-bit masks
+    throw InvalidParameterError("LegStateMachines: the number of legs must be in [1, 32], got " +
+                                std::to_string(n_legs));
+  }
+  return n_legs;
+}
+}  // namespace
+
+LegStateMachines::LegStateMachines(int n_legs) : legs_(checked_leg_count(n_legs)), stance_(n_legs, true) {
   for (auto& l : legs_) l.since_touchdown = kLoaded;
 }
 
@@ -78,8 +91,6 @@ void LegStateMachines::step(double dt, double swing_frequency, double stance_tim
       if (!l.pending) l.pending_time = 0.0;
       l.pending = true;
     }
-  }
-  for (auto& l : legs_) {
     if (l.pending) l.pending_time += dt;
   }
   // Fig. 5: Stance -> Swing on the scheduler's trigger, once the leg has stood for (at least a
@@ -93,6 +104,12 @@ void LegStateMachines::step(double dt, double swing_frequency, double stance_tim
   // stay stand on the ground, not only are scheduled to (a leg that touched down by the
   // time-out, or bounced off its touch-down, holds no weight yet), or a lifting leg has waited
   // support_wait_max for that.
+  // Legs i and j lift off in the same phase of the gait (a pair of a trot); without the
+  // gait's phases, every leg is its own.
+  auto same_phase = [&](int i, int j) {
+    return i == j || (rules.liftoff_phase != nullptr && static_cast<int>(rules.liftoff_phase->size()) == n &&
+                      std::abs((*rules.liftoff_phase)[i] - (*rules.liftoff_phase)[j]) < 1e-9);
+  };
   auto may_lift = [&](unsigned lift, bool& supported) {
     int stay = 0, on_ground = 0, a = -1, b = -1;
     bool waited_enough = false;
@@ -108,10 +125,7 @@ void LegStateMachines::step(double dt, double swing_frequency, double stance_tim
       (a < 0 ? a : b) = i;
     }
     if (stay < rules.min_stance_legs) return false;
-    if (rules.liftoff_phase != nullptr && stay == 2 && static_cast<int>(rules.liftoff_phase->size()) == n &&
-        std::abs((*rules.liftoff_phase)[a] - (*rules.liftoff_phase)[b]) >= 1e-9) {
-      return false;
-    }
+    if (rules.liftoff_phase != nullptr && stay == 2 && !same_phase(a, b)) return false;
     supported = on_ground >= rules.min_stance_legs || waited_enough;
     return true;
   };
@@ -130,9 +144,7 @@ void LegStateMachines::step(double dt, double swing_frequency, double stance_tim
       unsigned group = 0;
       double oldest = 0.0;
       for (int j = 0; j < n; ++j) {
-        const bool same = j == i || (rules.liftoff_phase != nullptr && static_cast<int>(rules.liftoff_phase->size()) == n &&
-                                     std::abs((*rules.liftoff_phase)[i] - (*rules.liftoff_phase)[j]) < 1e-9);
-        if (same && ((all_ready >> j) & 1u)) {
+        if (((all_ready >> j) & 1u) && same_phase(i, j)) {
           group |= 1u << j;
           oldest = std::max(oldest, legs_[j].pending_time);
         }
