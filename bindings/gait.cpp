@@ -90,6 +90,21 @@ void bind_gait(nb::module_& m) {
         "stride_end"_a = 1.0,
         "Eq. 26 and 29 in the swing frame: (position, velocity) at swing phase s = f_sw t; the "
         "horizontal motion over [0, stride_end] (1: the paper).");
+  m.def("step_reflex_trajectory", [](double s, double L, double H, double f, double depth, double phase,
+                                     double hold, double lift, double rise) {
+          if (!(rise > 0.0 && phase >= 0.0 && phase + rise < 1.0)) {
+            throw InvalidParameterError("step_reflex_trajectory: phase >= 0 and rise > 0 with phase + rise < 1 expected, got " +
+                                        std::to_string(phase) + " and " + std::to_string(rise));
+          }
+          Eigen::Vector3d x, v;
+          swing_trajectory(s, L, H, f, depth + lift, x, v);
+          step_reflex_trajectory(s, L, f, StepReflexShape{phase, hold, lift, rise}, x, v);
+          return std::make_pair(x, v);
+        }, "s"_a, "step_length"_a, "step_height"_a, "swing_frequency"_a, "reach_depth"_a, "phase"_a, "hold"_a,
+        "lift"_a, "rise"_a = 0.2,
+        "A swing after a step reflex at swing phase `phase` (not in the paper): (position, velocity) in the "
+        "swing frame at s; the foot waits at x = hold while it rises by `lift` over `rise` phases, then moves on "
+        "to step_length.");
   m.def("swing_frame_rotation", &swing_frame_rotation, "heading_world"_a, "terrain_roll"_a = 0.0,
         "terrain_pitch"_a = 0.0);
 

@@ -72,6 +72,7 @@ from legato._core import (
     quaternion_from_rpy,
     rotation_from_rpy,
     solve_qp,
+    step_reflex_trajectory,
     swing_frame_rotation,
     swing_trajectory,
     with_changes,
@@ -94,7 +95,7 @@ __all__ = [
     "TickTimings", "TorqueLimitsConstraint", "VariableLayout", "WholeBodyController", "available_qp_backends",
     "configure_tasks", "with_changes", "estimate_base_height", "estimate_contact_force", "leg_impedance_acceleration",
     "orientation_error_world", "parse_stack_kind", "plan_foothold", "quaternion_from_rpy", "rotation_from_rpy", "solve_qp",
-    "swing_frame_rotation", "swing_trajectory",
+    "step_reflex_trajectory", "swing_frame_rotation", "swing_trajectory",
     # errors
     "LegatoError", "DimensionError", "NonFiniteError", "InvalidParameterError", "UnknownNameError", "ModelError",
     "StackError", "StateError",

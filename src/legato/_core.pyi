@@ -1031,6 +1031,11 @@ def swing_trajectory(s: float, step_length: float, step_height: float, swing_fre
     Eq. 26 and 29 in the swing frame: (position, velocity) at swing phase s = f_sw t; the horizontal motion over [0, stride_end] (1: the paper).
     """
 
+def step_reflex_trajectory(s: float, step_length: float, step_height: float, swing_frequency: float, reach_depth: float, phase: float, hold: float, lift: float, rise: float = 0.2) -> tuple[Annotated[NDArray[numpy.float64], dict(shape=(3), order='C', writable=False)], Annotated[NDArray[numpy.float64], dict(shape=(3), order='C', writable=False)]]:
+    """
+    A swing after a step reflex at swing phase `phase` (not in the paper): (position, velocity) in the swing frame at s; the foot waits at x = hold while it rises by `lift` over `rise` phases, then moves on to step_length.
+    """
+
 def swing_frame_rotation(heading_world: float, terrain_roll: float = 0.0, terrain_pitch: float = 0.0) -> Annotated[NDArray[numpy.float64], dict(shape=(3, 3), order='F')]: ...
 
 @overload
@@ -1352,6 +1357,36 @@ class LocomotionParameters:
 
     @swing_stride_end_slope.setter
     def swing_stride_end_slope(self, arg: float, /) -> None: ...
+
+    @property
+    def step_reflex_height(self) -> float: ...
+
+    @step_reflex_height.setter
+    def step_reflex_height(self, arg: float, /) -> None: ...
+
+    @property
+    def step_reflex_error(self) -> float: ...
+
+    @step_reflex_error.setter
+    def step_reflex_error(self, arg: float, /) -> None: ...
+
+    @property
+    def step_reflex_retract(self) -> float: ...
+
+    @step_reflex_retract.setter
+    def step_reflex_retract(self, arg: float, /) -> None: ...
+
+    @property
+    def step_reflex_rise(self) -> float: ...
+
+    @step_reflex_rise.setter
+    def step_reflex_rise(self, arg: float, /) -> None: ...
+
+    @property
+    def step_reflex_max_phase(self) -> float: ...
+
+    @step_reflex_max_phase.setter
+    def step_reflex_max_phase(self, arg: float, /) -> None: ...
 
     @property
     def torque_limits_release_error(self) -> float: ...
@@ -1911,6 +1946,9 @@ class LocomotionController:
 
     @property
     def late_touchdowns(self) -> int: ...
+
+    @property
+    def step_reflexes(self) -> int: ...
 
     @property
     def touchdowns(self) -> int: ...

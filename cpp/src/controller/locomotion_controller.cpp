@@ -305,7 +305,11 @@ void LocomotionController::estimate() {
                                         params_.contact_estimator_acceleration,
                                         params_.acceleration_filter_time};
   contact_estimator_.update(*model_, *contacts_, tau_meas_, params_.dt, cp);  // Eq. 18
-  for (int i = 0; i < nf_; ++i) legs_.set_contact(i, contact_estimator_.contact(i), params_.dt);
+  for (int i = 0; i < nf_; ++i) {
+    // A swing foot rising in a step reflex scrapes the obstacle: not a touch-down.
+    const bool rising = legs_[i].phase == LegPhase::Swing && swing_.reflex_rising(i, legs_[i].s);
+    legs_.set_contact(i, contact_estimator_.contact(i) && !rising, params_.dt);
+  }
   height_estimator_.update(*model_, legs_.stance_flags(), params_.height_estimate_rate, params_.dt);
   for (int i = 0; i < nf_; ++i) contact_flags_[i] = legs_[i].contact;
   if (params_.velocity_accelerometer && accel_valid_) {
@@ -417,6 +421,11 @@ void LocomotionController::plan_swings() {
   sp.terrain_roll_pitch = terrain_roll_pitch();
   sp.stride_end = params_.swing_stride_end;
   sp.stride_end_slope = params_.swing_stride_end_slope;
+  sp.reflex_lift = params_.step_reflex_height;
+  sp.reflex_error = params_.step_reflex_error;
+  sp.reflex_retract = params_.step_reflex_retract;
+  sp.reflex_rise = params_.step_reflex_rise;
+  sp.reflex_max_phase = params_.step_reflex_max_phase;
   // Raibert's heuristic on the odometry: step ahead of the base by how much faster it moves
   // than commanded, so that a push is caught by the next footholds. Only the error's change is
   // fed back (minus its mean over foothold_feedback_time): a lasting lag (uphill, a slow trot)

@@ -107,6 +107,15 @@ void LocomotionParameters::validate(int n, int n_feet) const {
   detail::check_non_negative(torque_limits_saturation_hold, "LocomotionParameters.torque_limits_saturation_hold", "s");
   detail::check_fraction(swing_stride_end, "LocomotionParameters.swing_stride_end");
   detail::check_positive(swing_stride_end_slope, "LocomotionParameters.swing_stride_end_slope");
+  detail::check_non_negative(step_reflex_height, "LocomotionParameters.step_reflex_height", "m");
+  detail::check_positive(step_reflex_error, "LocomotionParameters.step_reflex_error");
+  detail::check_non_negative(step_reflex_retract, "LocomotionParameters.step_reflex_retract", "m");
+  if (!(step_reflex_rise > 0.0 && step_reflex_max_phase >= 0.0 && step_reflex_max_phase + step_reflex_rise < 1.0)) {
+    throw InvalidParameterError(
+        "LocomotionParameters.step_reflex_rise must be > 0 and step_reflex_max_phase >= 0 with their sum below 1 "
+        "(the swing's rest moves the foot on), got " + std::to_string(step_reflex_rise) + " and " +
+        std::to_string(step_reflex_max_phase));
+  }
   detail::check_non_negative(foothold_feedback_gain, "LocomotionParameters.foothold_feedback_gain", "s");
   detail::check_non_negative(foothold_feedback_max, "LocomotionParameters.foothold_feedback_max", "m");
   detail::check_positive(foothold_feedback_time, "LocomotionParameters.foothold_feedback_time");

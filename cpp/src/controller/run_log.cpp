@@ -27,6 +27,7 @@ void visit(const LocomotionController& c, V& v) {
   v.per_foot("swing_phase", nf, [&](int i) { return c.swing_phase(i); });
   v.per_foot("contact_detected", nf, [&](int i) { return c.contact_detected(i) ? 1.0 : 0.0; });
   v.per_foot("slip_detected", nf, [&](int i) { return c.slip_detected(i) ? 1.0 : 0.0; });
+  v.per_foot("step_reflex", nf, [&](int i) { return c.step_reflex(i) ? 1.0 : 0.0; });
   v.per_foot_xyz("force_estimate", nf, [&](int i, int k) { return c.estimated_forces()(k, i); });
   v.per_foot_xyz("foot_reference", nf, [&](int i, int k) { return c.foot_reference()(k, i); });
   v.per_foot_xyz("wbc_force", nf, [&](int i, int k) { return F(3 * i + k); });

@@ -37,6 +37,8 @@ void SwingPlanner::start_swing(int leg, const Eigen::Vector3d& foot_world) {
   w.origin = foot_world;
   w.heading = std::numeric_limits<double>::quiet_NaN();
   w.heading_rate = 0.0;
+  w.planned = false;
+  w.reflex = false;
 }
 
 void SwingPlanner::plan(const RobotModel& model, const LegStateMachines& legs,
@@ -69,11 +71,33 @@ void SwingPlanner::plan(const RobotModel& model, const LegStateMachines& legs,
     // on (level ground, its estimate's noise included, keeps Eq. 26), fully from stride_end_slope.
     const double downhill = std::clamp(2.0 * step_pitch / p.stride_end_slope - 1.0, 0.0, 1.0);
     const double stride_end = 1.0 - downhill * (1.0 - p.stride_end);
+    const double s = legs[i].s;
+    if (p.reflex_lift > 0.0 && !w.reflex && w.planned && s >= p.reflex_min_phase && s <= p.reflex_max_phase) {
+      const Eigen::Ref<const Eigen::Vector3d> foot = model.foot_position_world(i);
+      // Held below its path, and behind it along the step: an obstacle in front (a kicked or a
+      // fast swing lags too, but sideways, or along the step and not below).
+      const Eigen::Vector3d lag = R_ws.transpose() * (w.last_ref - foot);
+      if (w.last_ref.z() - foot.z() > p.reflex_error && lag.x() > 0.5 * p.reflex_error) {
+        w.reflex = true;
+        w.shape.phase = s;
+        w.shape.hold = (R_ws.transpose() * (foot - w.origin)).x() - p.reflex_retract;
+        w.shape.lift = p.reflex_lift;
+        w.shape.rise = p.reflex_rise;
+        ++reflexes_;
+      }
+    }
     Eigen::Vector3d xs, vs;
-    swing_trajectory(legs[i].s, fp.length, p.step_height, f_sw, p.reach_depth, xs, vs, stride_end);  // Eq. 26, 29
+    if (w.reflex) {
+      swing_trajectory(s, fp.length, p.step_height, f_sw, p.reach_depth + w.shape.lift, xs, vs);
+      step_reflex_trajectory(s, fp.length, f_sw, w.shape, xs, vs);
+    } else {
+      swing_trajectory(s, fp.length, p.step_height, f_sw, p.reach_depth, xs, vs, stride_end);  // Eq. 26, 29
+    }
     const Eigen::Vector3d rxs = R_ws * xs;
     foot_ref.col(i) = w.origin + rxs;                                                     // Eq. 27
     foot_vel_ref.col(i) = Eigen::Vector3d(0.0, 0.0, w.heading_rate).cross(rxs) + R_ws * vs;  // Eq. 28
+    w.last_ref = foot_ref.col(i);
+    w.planned = true;
   }
 }
 

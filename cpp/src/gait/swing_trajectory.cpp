@@ -42,6 +42,27 @@ void swing_trajectory(double s, double L, double H, double f, double reach_depth
   }
 }
 
+void step_reflex_trajectory(double s, double L, double f, const StepReflexShape& r, Eigen::Vector3d& x,
+                            Eigen::Vector3d& v) {
+  if (s < r.phase) return;  // Eq. 26 up to the trigger
+  const double u = std::clamp((s - r.phase) / r.rise, 0.0, 1.0);
+  const bool rising = s > r.phase && s < r.phase + r.rise;
+  x.z() += r.lift * 0.5 * (1.0 - std::cos(kPi * u));
+  v.z() += rising ? r.lift * 0.5 * kPi * std::sin(kPi * u) * f / r.rise : 0.0;
+  const double rest = 1.0 - r.phase - r.rise;  // of the swing, to move from hold to L
+  if (s < r.phase + r.rise) {
+    x.x() = r.hold;
+    v.x() = 0.0;
+  } else if (s < 1.0) {
+    const double a = kPi * (s - r.phase - r.rise) / rest;
+    x.x() = r.hold + 0.5 * (L - r.hold) * (1.0 - std::cos(a));
+    v.x() = 0.5 * (L - r.hold) * std::sin(a) * kPi * f / rest;
+  } else {
+    x.x() = L;
+    v.x() = 0.0;
+  }
+}
+
 Eigen::Matrix3d swing_frame_rotation(double heading, double roll, double pitch) {
   return rotation_from_rpy(roll, pitch, heading);
 }

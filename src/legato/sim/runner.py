@@ -253,7 +253,7 @@ class Simulation:
             "mujoco_warnings": plant.warnings(),
             "plant": dataclasses.asdict(plant.options),
         }
-        stats = {"late_touchdowns": ctrl.late_touchdowns, "touchdowns": ctrl.touchdowns,
+        stats = {"late_touchdowns": ctrl.late_touchdowns, "touchdowns": ctrl.touchdowns, "step_reflexes": ctrl.step_reflexes,
                  "saturated_ticks": ctrl.saturated_ticks, "joint_range": joint_ranges(self.plant.model, self.robot_model.joint_names)}
         failed = {"failed": failure is not None, "failure": failure}
         if not log:

@@ -154,6 +154,8 @@ class LocomotionController : private LegTransitionHandler {
   const Vector& torques() const { return tau_; }
   int late_touchdowns() const { return legs_.late_touchdowns(); }  ///< swings ended by the timeout
   int touchdowns() const { return legs_.touchdowns(); }
+  int step_reflexes() const { return swing_.reflexes(); }  ///< swings that met an obstacle (parameters.hpp)
+  bool step_reflex(int leg) const { return legs_[leg].phase == LegPhase::Swing && swing_.reflex(leg); }
   int saturated_ticks() const { return saturated_; }  ///< ticks with a torque clipped
   /// Ticks on which the QP's torque limits were released after a push (torque_limits_release_error).
   int released_ticks() const { return released_ticks_; }

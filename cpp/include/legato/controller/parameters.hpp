@@ -183,6 +183,18 @@ struct LocomotionParameters {
   /// ANYmal's clipped walk start with 3 ms of delay (3 -> 10 of 48 runs fell), hence downhill only.
   double swing_stride_end = 0.85;
   double swing_stride_end_slope = 0.17;  ///< [rad]
+  /// [m] The step reflex (not in the paper; after HyQ's, Focchi et al. 2013): a swing foot held
+  /// more than step_reflex_error [m] below its reference, and half that behind it along
+  /// the step, on its way up (swing phase 0.05 to step_reflex_max_phase) met an obstacle, a riser or a block's side, that a blind foothold put
+  /// in its path. It waits step_reflex_retract [m] behind where it stopped while it rises this
+  /// much more over step_reflex_rise swing phases, then goes on to its foothold and lands that
+  /// much higher (reaching below as usual); its contacts are ignored while it rises (it scrapes
+  /// the obstacle). Once per swing. 0: off, the paper's swing.
+  double step_reflex_height = 0.0;
+  double step_reflex_error = 0.03;    ///< [m]
+  double step_reflex_retract = 0.02;  ///< [m]
+  double step_reflex_rise = 0.2;      ///< (0..1) swing phases
+  double step_reflex_max_phase = 0.6;  ///< [0..1), with step_reflex_rise below 1
   double velocity_filter_time = 0.02;  ///< the odometry's low-pass time constant [s]
   /// The base velocity estimate fuses the IMU's accelerometer (the update() that takes it) with
   /// the odometry, a complementary filter of time constant velocity_fusion_time [s] in place of

@@ -6,6 +6,7 @@
 
 #include "legato/gait/foothold_planner.hpp"
 #include "legato/gait/leg_state_machine.hpp"
+#include "legato/gait/swing_trajectory.hpp"
 #include "legato/model/robot_model.hpp"
 
 namespace legato {
@@ -23,6 +24,17 @@ class SwingPlanner {
     /// than half that (or rises), linearly in between.
     double stride_end = 1.0;
     double stride_end_slope = 0.17;
+    /// The step reflex (swing_trajectory.hpp's StepReflexShape): a swing foot more than
+    /// reflex_error [m] below its last reference (and half that behind it along the step) at a swing phase in [reflex_min_phase,
+    /// reflex_max_phase] met an obstacle on its way up; it waits reflex_retract [m] behind where it
+    /// stopped while it rises by reflex_lift [m] over reflex_rise phases, then goes on. Once per
+    /// swing; reflex_lift 0: off (the paper's swing).
+    double reflex_lift = 0.0;
+    double reflex_error = 0.03;
+    double reflex_retract = 0.02;
+    double reflex_rise = 0.2;
+    double reflex_min_phase = 0.05;
+    double reflex_max_phase = 0.6;
   };
 
   /// Hips (the legs' first joints) and virtual footholds (Fig. 6) in the base frame, 3 x n_feet.
@@ -45,6 +57,15 @@ class SwingPlanner {
             Matrix3X& foot_vel_ref);
 
   const FootholdPlan& plan_of(int leg) const { return plans_[leg]; }
+  /// The leg's swing has had a step reflex (until its next lift-off).
+  bool reflex(int leg) const { return swings_[leg].reflex; }
+  /// Its foot is still rising in it (the controller ignores its contacts meanwhile: it scrapes
+  /// the obstacle on its way up).
+  bool reflex_rising(int leg, double s) const {
+    const Swing& w = swings_[leg];
+    return w.reflex && s < w.shape.phase + w.shape.rise;
+  }
+  int reflexes() const { return reflexes_; }  ///< since construction
   const Matrix3X& hips() const { return hips_; }
   const Matrix3X& virtual_footholds() const { return virtual_footholds_; }
 
@@ -53,10 +74,15 @@ class SwingPlanner {
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< lift-off point, base-centred W [m]
     double heading = 0.0;       ///< psi_s + psi of the last tick [rad] (NaN at lift-off)
     double heading_rate = 0.0;  ///< its low-passed rate [rad/s]
+    Eigen::Vector3d last_ref = Eigen::Vector3d::Zero();  ///< the last tick's reference
+    bool planned = false;  ///< last_ref holds this swing's reference
+    bool reflex = false;
+    StepReflexShape shape;
   };
   Matrix3X hips_, virtual_footholds_;
   std::vector<Swing> swings_;
   std::vector<FootholdPlan> plans_;
+  int reflexes_ = 0;
 };
 
 }  // namespace legato

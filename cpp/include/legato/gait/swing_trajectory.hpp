@@ -18,6 +18,24 @@ void swing_trajectory(double s, double step_length, double step_height, double s
                       double reach_depth, Eigen::Vector3d& position, Eigen::Vector3d& velocity,
                       double stride_end = 1.0);
 
+/// A step reflex's swing (not in the paper; after HyQ's step reflex, Focchi et al. 2013): the
+/// swing foot met an obstacle on its way up (a riser, a block's side) at swing phase `phase`.
+/// From there the foot waits at `hold` [m] along the step (S's x, a little behind where it was
+/// stopped) while `lift` [m] is added to its height over `rise` swing phases (a half cosine),
+/// then moves on to L_s, a half cosine over the rest of the swing, and lands `lift` higher
+/// than Eq. 26 would (reaching goes on below that, as after Eq. 26).
+struct StepReflexShape {
+  double phase = 0.0;  ///< s at the trigger
+  double hold = 0.0;   ///< [m] along the step, the foot's x while it rises
+  double lift = 0.0;   ///< [m] added to z
+  double rise = 0.2;   ///< swing phases over which the lift ramps in (phase + rise < 1)
+};
+
+/// Reshapes an Eq. 26 swing (position and velocity from swing_trajectory at the same s, with
+/// stride_end 1 and a reach_depth `lift` deeper) after a step reflex, in place.
+void step_reflex_trajectory(double s, double step_length, double swing_frequency, const StepReflexShape& reflex,
+                            Eigen::Vector3d& position, Eigen::Vector3d& velocity);
+
 /// The rotation W_R_S of Eq. 27: yaw psi_s + psi about z, then the terrain roll and pitch.
 Eigen::Matrix3d swing_frame_rotation(double heading_world, double terrain_roll, double terrain_pitch);
 
