@@ -55,11 +55,14 @@ def test_the_leg_that_lifted_off_from_its_stop_no_longer_drops_hyq():
     """The long run's seed 23, S1 (README, "The long run"): accelerating to 0.87 m/s, the right
     front leg lifted off from its HFE stop, the QP pushed it into the stop while its swing
     reference went forward, and HyQ fell at 66.5 s. With the end stops in the QP it walks on.
-    Both with the lift-off wait of the time (0.1 s; 0 since): the reproducer needs it."""
+    Both with the lift-off wait and the trot cycle of the time (0.1 s, 0.8 s; 0 and 0.6 s since):
+    the reproducer needs them."""
+    from _former import hyq_trot_08
+
     cmds = long_commands("hyq", 23, 600.0)
     runs = {}
     for tol in (0.0, 0.01):
-        ctrl = make_locomotion("hyq", stack="S1", end_stop_tolerance=tol, liftoff_support_wait=0.1)
+        ctrl = make_locomotion(hyq_trot_08(), stack="S1", end_stop_tolerance=tol, liftoff_support_wait=0.1)
         sim = Simulation("hyq", ctrl, seed=23, noise=SensorNoise.realistic(load_robot("hyq")[0]))
         runs[tol] = sim.run(70.0, CommandSchedule(cmds)).summary
     assert runs[0.0]["fell"] and 60.0 < runs[0.0]["fall_time_s"] < 70.0, runs[0.0]["fall_time_s"]

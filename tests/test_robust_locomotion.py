@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 import legato
+from _former import hyq_trot_08
 from legato import errors
 from legato.eval.robustness import switch_commands
 from legato.robots import load_profile
@@ -151,11 +152,13 @@ def test_odometry_flags_slipping_feet_and_keeps_the_consensus():
 def test_foothold_feedback_follows_the_odometry():
     """A lateral kick: the swings' footholds move along it by gain x (e - mean(e)), e the odometry's
     velocity minus the shaped command in H and mean(e) its low-pass over foothold_feedback_time
-    (replicated here), at most foothold_feedback_max; with the gain 0, the paper's planner."""
+    (replicated here), at most foothold_feedback_max; with the gain 0, the paper's planner. On the
+    trot's 0.8 s cycle of the time (on the 0.6 s one, since, the same kick's footholds move 4 to 7 mm
+    30-60 ms after it, 1 cm and more on this one)."""
     from legato.sim.plant import Disturbance
 
     def run(gain):
-        sim = Simulation("hyq", stack="S1", seed=2)
+        sim = Simulation("hyq", legato.make_locomotion(hyq_trot_08(), stack="S1"), seed=2)
         sim.ctrl.set_parameters(foothold_feedback_gain=gain)
         p = sim.ctrl.parameters
         rows, state = [], {"mean": None}
@@ -284,7 +287,9 @@ def test_torque_limits_are_released_after_a_push_and_only_then():
     for kick in (False, True):
         ctrl = make_locomotion("hyq", torque_limits=True, torque_limits_release_error=0.5,
                                torque_limits_release_time=0.5)
-        pushes = [Disturbance(t=2.0, velocity=(0.0, 0.6, 0.0))] if kick else []
+        # 0.8 m/s: the 0.6 s trot (0.8 s before 2026-12-24) caught a kick of 0.6 m/s without the
+        # odometry's error reaching 0.5 m/s.
+        pushes = [Disturbance(t=2.0, velocity=(0.0, 0.8, 0.0))] if kick else []
 
         def hook(s, k, kick=kick):
             if k == 9000:  # 2 s before the end
@@ -310,7 +315,8 @@ def test_lift_offs_follow_the_schedule_through_fast_command_changes(seed, stack,
     on a loaded leg held the trot's pair down, all four feet stood while the trunk moved on, the
     stance legs reached their end stops and HyQ fell (seed 43, S3) or the supervisor tripped on
     the trunk's height (seed 47, S1). With HyQ's profile (no wait, as in the paper) both walk.
-    ANYmal C keeps the wait (slippery floors)."""
+    ANYmal C keeps the wait (slippery floors). With the trot's 0.8 s cycle of the time (0.6 s
+    since, on which both walk either way)."""
     from legato.eval.robustness import _fall_time, _fell, long_commands
     from legato.locomotion import make_locomotion
     from legato.robots import load_robot
@@ -324,7 +330,7 @@ def test_lift_offs_follow_the_schedule_through_fast_command_changes(seed, stack,
     for wait in (0.0, 0.1):
         # The wait with the lift-off rule of its time: since a late leg keeps its turn (README, "A
         # late leg keeps its turn") the wait walks these two runs too.
-        ctrl = make_locomotion("hyq", stack=stack, liftoff_support_wait=wait, liftoff_queue_in_swing=wait == 0.0)
+        ctrl = make_locomotion(hyq_trot_08(), stack=stack, liftoff_support_wait=wait, liftoff_queue_in_swing=wait == 0.0)
         logs[wait] = Simulation("hyq", ctrl, seed=seed, noise=noise).run(old_fall_s + 4.0, CommandSchedule(cmds))
     assert _fell(logs[0.1]), "the former wait no longer fails here: the test lost its reproducer"
     assert abs(_fall_time(logs[0.1]) - old_fall_s) < 1.0, _fall_time(logs[0.1])
@@ -365,7 +371,8 @@ def test_a_late_leg_keeps_its_turn():
     turns through a fast command (0.94 m/s after a reversal), a hind leg reached its HFE and KFE
     stops in stance, its swing never left them and HyQ fell at 59.8 s. Kept
     (`liftoff_queue_in_swing`), the late leg lifts off once it has stood its minimum stance, and
-    the run walks on (cpp/tests/test_leg_state_machine.cpp has the state machine's case)."""
+    the run walks on (cpp/tests/test_leg_state_machine.cpp has the state machine's case). With the
+    trot's 0.8 s cycle of the time (0.6 s since, on which this run walks either way)."""
     from legato.eval.robustness import _fall_time, _fell, long_commands
     from legato.locomotion import make_locomotion
     from legato.robots import load_robot
@@ -376,7 +383,7 @@ def test_a_late_leg_keeps_its_turn():
     noise = SensorNoise.realistic(load_robot("hyq")[0])
     logs = {}
     for keep in (False, True):
-        ctrl = make_locomotion("hyq", stack="S1", liftoff_queue_in_swing=keep)
+        ctrl = make_locomotion(hyq_trot_08(), stack="S1", liftoff_queue_in_swing=keep)
         logs[keep] = Simulation("hyq", ctrl, seed=51, noise=noise).run(62.0, CommandSchedule(cmds))
     assert _fell(logs[False]), "the dropped turn no longer fails here: the test lost its reproducer"
     assert abs(_fall_time(logs[False]) - 59.8) < 1.0, _fall_time(logs[False])

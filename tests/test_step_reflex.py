@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import legato
+from _former import hyq_trot_08
 from legato import errors
 from legato.sim.runner import CommandPoint, CommandSchedule, Simulation
 from legato.sim.terrain import Terrain
@@ -61,8 +62,8 @@ def test_bad_values_are_refused():
         legato.step_reflex_trajectory(0.5, L, H, F, DEPTH, 0.9, HOLD, LIFT, 0.2)
 
 
-def trot(robot, stack, vx, reflex_height, terrain=None, seed=0, duration=8.0, **params):
-    ctrl = legato.make_locomotion(robot, stack=stack, step_reflex_height=reflex_height, **params)
+def trot(robot, stack, vx, reflex_height, terrain=None, seed=0, duration=8.0, profile=None, **params):
+    ctrl = legato.make_locomotion(profile or robot, stack=stack, step_reflex_height=reflex_height, **params)
     sim = Simulation(robot, ctrl, seed=seed, terrain=terrain)
     return sim.run(duration, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=vx)]))
 
@@ -78,10 +79,12 @@ def test_nothing_triggers_it_on_a_flat_floor_at_top_speed(robot, vx):
 
 def test_a_foot_stopped_by_a_block_rises_over_it():
     """HyQ S3 on blind 10 cm blocks (seed 151, a seed of the sweep the reflex was measured on, not
-    tuned on): the paper's swing falls at 7.2 s; with the reflex the feet that meet a block's side
-    rise over it and the trot walks on."""
+    tuned on), with the trot's 0.8 s cycle of the time (0.6 s since: its shorter strides walk this
+    run either way): the paper's swing falls at 7.2 s; with the reflex the feet that meet a block's
+    side rise over it and the trot walks on."""
     params = {"step_height": 0.13, "reach_depth": 0.13}  # the battery's terrain settings
     terrain = Terrain("blocks", {"height": 0.10}, seed=151)
+    params["profile"] = hyq_trot_08()
     paper = trot("hyq", "S3", 0.3, 0.0, terrain=terrain, seed=151, duration=15.0, **params)
     assert paper.summary["fell"] and paper.summary["step_reflexes"] == 0
     log = trot("hyq", "S3", 0.3, 0.1, terrain=terrain, seed=151, duration=15.0, **params)
@@ -90,3 +93,24 @@ def test_a_foot_stopped_by_a_block_rises_over_it():
     flags = np.stack([log.column("controller", f"step_reflex_{i}") for i in range(4)])
     phase = np.stack([log.column("controller", f"leg_phase_{i}") for i in range(4)])
     assert np.all(phase[flags > 0.5] == 1.0)  # a swing's state, cleared at touch-down
+
+
+def test_hyq_crosses_the_10_cm_staircase_since_its_0_6_s_trot():
+    """The battery's staircase (4 steps of 10 cm up and down, blind, terrain estimation on, trot
+    0.3 m/s): with the 0.8 s trot a front foot that landed at a riser's foot lifted off 10 cm behind
+    its hip and could not rise clear of the riser; the 0.6 s trot crosses it (README, "HyQ's 0.6 s
+    trot": 4 of 60 noisy runs still fall)."""
+    from legato.eval.robustness import STAIRS_DURATION, _fell, _terrain_params, crossed_staircase
+
+    terrain = Terrain("steps", {"height": 0.10})
+    params = {**_terrain_params("hyq"), "terrain_estimation": True}
+    runs = {}
+    for name, profile in (("0.6 s", "hyq"), ("0.8 s", hyq_trot_08())):
+        ctrl = legato.make_locomotion(profile, stack="S1")
+        ctrl.set_parameters(**params)
+        log = Simulation("hyq", ctrl, terrain=terrain).run(
+            STAIRS_DURATION, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)]))
+        runs[name] = (_fell(log), crossed_staircase(log, terrain))
+    assert legato.make_locomotion("hyq").gait.cycle_time == 0.6
+    assert runs["0.6 s"] == (False, True), runs
+    assert runs["0.8 s"][0], runs

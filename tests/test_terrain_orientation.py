@@ -4,6 +4,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from _former import hyq_trot_08
 from legato import errors
 from legato.locomotion import make_locomotion
 from legato.sim.runner import CommandPoint, CommandSchedule, Simulation
@@ -15,13 +16,15 @@ def test_the_trunk_follows_a_fraction_of_the_terrain():
     pitch (the log's own columns); HyQ ships 0.25, with which its trot climbs a 20 deg ramp that
     the trunk parallel to the ground (1.0, Sec. 4.6) fell on. Without the friction margin and
     with Eq. 26's stride and with the 0.1 s lift-off wait (as when the fraction was chosen); the
-    defaults climb this run 2.6 m up the ramp with the wait, 2.0 m with HyQ's profile (no wait;
+    defaults climbed this run 2.6 m up the ramp with the wait, 2.0 m with HyQ's profile (no wait;
     with realistic noise, 3 seeds x S1 and S3, 1 of 6 such climbs fell without the wait and 2 of 6
     with it: README, "The lift-off wait")."""
     runs = {}
     paper = {"friction_margin_gain": 0.0, "swing_stride_end": 1.0, "liftoff_support_wait": 0.1}
     for name, kwargs in ((0.25, paper), (1.0, paper), ("default", None)):
-        ctrl = make_locomotion("hyq") if kwargs is None else make_locomotion("hyq", terrain_orientation_fraction=name, **kwargs)
+        # The fraction was chosen, and is compared here, on the trot's 0.8 s cycle of the time.
+        ctrl = make_locomotion("hyq") if kwargs is None else make_locomotion(
+            hyq_trot_08(), terrain_orientation_fraction=name, **kwargs)
         ctrl.set_parameters(terrain_estimation=True)
         log = Simulation("hyq", ctrl, terrain=Terrain("slope", {"angle": 20.0})).run(20.0, CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)]))
         walking = log.column("controller", "mode") == 3
