@@ -138,7 +138,7 @@ def summarize(t, arrays, columns, walk_start, dt, ctrl_times, wall, stats) -> di
         "stood_up": bool(stood[walk].all()) and _reached_height(t, true_height, c[:, col("height_reference")], walk_start),
         "late_touchdowns": int(stats["late_touchdowns"]),
         "touchdowns": int(stats["touchdowns"]),
-        "step_reflexes": int(stats.get("step_reflexes", 0)),
+        "step_reflexes": int(stats["step_reflexes"]),
         "saturated_ticks": int(stats["saturated_ticks"]),
         "end_stop_ticks": _end_stops(qpos, walk, stats.get("joint_range"),
                                      [n[2:] for n in columns["qpos"][7:]]),
