@@ -58,6 +58,7 @@ def test_cli(tmp_path, capsys):
     assert {r["check"] for r in report["results"]} == {"friction", "twists"}
     assert "| friction |" in (out / "results.md").read_text()
     assert main(["robustness", "--robot", "spot"]) == 2
+    assert main(["robustness", "--robot", "hyq", "--samples", "0"]) == 2
     assert "unknown robots ['spot']" in capsys.readouterr().err
 
 
@@ -123,3 +124,51 @@ def test_a_safety_trip_counts_as_a_fall_at_its_own_time():
     fell_first = log(fell=True, fall_time_s=5.0, safe_mode="damping", safe_mode_time_s=5.2)
     assert _fall_time(fell_first) == 5.0
     assert _fell(log(failed=True))
+
+
+def test_samples_turn_the_single_run_checks_into_rates():
+    """`samples` repeats each setting of the single-run checks on that many seeds with realistic
+    sensor noise (the rest of the battery is unchanged), and their cells become rates."""
+    from legato.eval.robustness import SAMPLED_CHECKS, _describe
+
+    base = trials("hyq", "S1")
+    assert trials("hyq", "S1", samples=1) == base
+    sampled = trials("hyq", "S1", samples=3)
+    for c in CHECKS:
+        one = [t for t in base if t.check == c]
+        many = [t for t in sampled if t.check == c]
+        if c in SAMPLED_CHECKS:
+            assert len(many) == 3 * len(one)
+            for t in one:
+                copies = [m for m in many if m.params == t.params + (("noise", "realistic"),)]
+                assert [m.seed for m in copies] == [t.seed, t.seed + 1, t.seed + 2]
+        else:
+            assert many == one
+    for bad in (0, -1, 1.5, True):
+        with pytest.raises(errors.InvalidParameterError, match="samples must be an integer >= 1"):
+            trials("hyq", "S1", samples=bad)
+
+    def rec(check, ok, **kw):
+        params = {k: v for k, v in kw.items() if k in ("angle", "height", "max_ms")}
+        return {"check": check, "ok": ok, "params": params, **{k: v for k, v in kw.items() if k not in params}}
+
+    steps = [rec("steps", True, height=0.05), rec("steps", True, height=0.05),
+             rec("steps", False, height=0.1, stalled=True), rec("steps", False, height=0.1), rec("steps", True, height=0.1)]
+    assert _describe(steps) == "0.05 m: 0 of 2 fall, 0.1 m: 1 of 3 fall, 1 stall"
+    assert _describe([rec("slope", False, angle=20.0)]) == "20 deg: FALLS"  # one run: as before
+    delay = [rec("delay", m >= 3, max_ms=5, margin=m) for m in (5, 3, 2)]
+    assert _describe(delay) == "walks at 3 ms in 2 of 3 (largest survived 2 to 5 ms)"
+    friction = [rec("friction", ok, mean_vx=v) for ok, v in ((True, 0.31), (False, 0.05))]
+    assert _describe(friction) == "1 of 2 fall (mean vx 0.05 to 0.31 m/s)"
+
+
+def test_sampled_trials_run_with_sensor_noise():
+    """Two seeds of the sampled friction check: both walk on mu 0.3, and differ, as only the
+    sensor noise (drawn from the seed) can make them (the simulation is otherwise deterministic)."""
+    report = run_battery(["hyq"], ["S1"], quick=True, workers=2, checks=["friction"], samples=2)
+    recs = report["results"]
+    assert report["samples"] == 2 and len(recs) == 2 and all(r["ok"] for r in recs), recs
+    assert [r["seed"] for r in recs] == [7000, 7001]
+    assert all(r["params"] == {"mu": 0.3, "noise": "realistic"} for r in recs)
+    assert recs[0]["mean_vx"] != recs[1]["mean_vx"]
+    assert "| friction |" in results_markdown(report) and "0 of 2 fall" in results_markdown(report)

@@ -202,6 +202,9 @@ def _parser() -> argparse.ArgumentParser:
     rb.add_argument("--stack", default="S1", help="stacks, comma-separated: S1, S3 or S1,S3 (default S1)")
     rb.add_argument("--checks", default=None, help="checks, comma-separated (default all): " + ", ".join(robustness_cli.checks()))
     rb.add_argument("--quick", action="store_true", help="a short subset (CI's): fewer seeds and phases, no bisection")
+    rb.add_argument("--samples", type=int, default=1, metavar="N",
+                    help="each single-run check (friction, delay, payload, slope, downhill, steps) on N seeds "
+                         "with realistic sensor noise: its cell a rate (default 1: one run, no noise)")
     rb.add_argument("--workers", type=int, default=None, help="worker processes (default: all cores)")
     rb.add_argument("--ray", metavar="WHERE", default=None,
                     help="run each trial as a Ray task: local, auto or a cluster's address (see `legato scenarios`)")

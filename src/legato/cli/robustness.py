@@ -16,7 +16,7 @@ def checks() -> list[str]:
 
 def robustness_command(args) -> int:
     from legato.errors import InvalidParameterError, UnknownNameError
-    from legato.eval.robustness import plot_margins, results_markdown, run_battery
+    from legato.eval.robustness import SAMPLED_CHECKS, plot_margins, results_markdown, run_battery
     from legato.robots import available_robots
 
     robots = [r.strip() for r in args.robot.split(",") if r.strip()]
@@ -27,6 +27,8 @@ def robustness_command(args) -> int:
     if not stacks or any(s not in ("S1", "S3") for s in stacks):
         raise InvalidParameterError(f"--stack must be S1, S3 or S1,S3, got {args.stack!r}")
     selected = [c.strip() for c in args.checks.split(",")] if args.checks else None
+    if args.samples < 1:
+        raise InvalidParameterError(f"--samples must be >= 1, got {args.samples}")
     if args.workers is not None and args.workers < 1:
         raise InvalidParameterError(f"--workers must be >= 1, got {args.workers}")
     out = Path(args.out)
@@ -47,10 +49,13 @@ def robustness_command(args) -> int:
     for r in robots:
         settings = overrides(r, getattr(args, "settings", None))
     report = run_battery(robots, stacks, quick=args.quick, workers=args.workers, checks=selected, progress=progress,
-                         ray=args.ray, overrides=settings)
+                         ray=args.ray, overrides=settings, samples=args.samples)
     if sys.stdout.isatty():
         print()
     table = results_markdown(report)
+    if args.samples > 1:
+        table = (f"{', '.join(c for c in SAMPLED_CHECKS)}: each setting on {args.samples} seeds with realistic "
+                 "sensor noise\n\n" + table)
     if settings:
         table = "controller settings: " + ", ".join(f"{k} = {v}" for k, v in settings.items()) + "\n\n" + table
     (out / "results.md").write_text(table + "\n")

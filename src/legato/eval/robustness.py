@@ -90,13 +90,22 @@ CHECKS = {
 QUICK_CHECKS = ("twists", "fast", "posture", "switches", "kick", "friction", "delay", "payload", "noise", "slope", "downhill")
 
 
-def trials(robot: str, stack: str, quick: bool = False, checks=None, seed0: int = 7000) -> list[Trial]:
+#: The checks that are a single run per setting (one seed, no sensor noise): `samples` repeats
+#: each of their settings on that many seeds with realistic sensor noise.
+SAMPLED_CHECKS = ("friction", "delay", "payload", "slope", "downhill", "steps")
+
+
+def trials(robot: str, stack: str, quick: bool = False, checks=None, seed0: int = 7000, samples: int = 1) -> list[Trial]:
     """The battery's trials for one robot and stack. `quick`: a short subset (CI's): fewer seeds
-    and phases, no bisection, and only QUICK_CHECKS unless `checks` names others."""
+    and phases, no bisection, and only QUICK_CHECKS unless `checks` names others. `samples` > 1:
+    each setting of SAMPLED_CHECKS on `samples` seeds (seed0, seed0 + 1, ...) with realistic
+    sensor noise, so that its cell is a rate ("2 of 10 fall"), not one run on a knife edge."""
     checks = list(checks or (QUICK_CHECKS if quick else CHECKS))
     unknown = [c for c in checks if c not in CHECKS]
     if unknown:
         raise InvalidParameterError(f"unknown checks {unknown}; known checks are {list(CHECKS)}")
+    if isinstance(samples, bool) or not isinstance(samples, int) or samples < 1:
+        raise InvalidParameterError(f"samples must be an integer >= 1, got {samples!r}")
     out: list[Trial] = []
     n = 2 if quick else 12
     for c in checks:
@@ -134,7 +143,16 @@ def trials(robot: str, stack: str, quick: bool = False, checks=None, seed0: int 
             out += [Trial(c, robot, stack, seed0 + k, (("duration", LONG_DURATION),)) for k in range(1 if quick else 2)]
         elif c == "steps":
             out += [Trial(c, robot, stack, seed0, (("height", h),)) for h in ((0.05,) if quick else (0.05, 0.08, 0.10))]
-    return out
+    if samples == 1:
+        return out
+    sampled = []
+    for t in out:
+        if t.check in SAMPLED_CHECKS:
+            sampled += [dataclasses.replace(t, seed=t.seed + k, params=t.params + (("noise", "realistic"),))
+                        for k in range(samples)]
+        else:
+            sampled.append(t)
+    return sampled
 
 
 def _walk(robot, stack, seed, duration, points, *, controller=None, noise=None, terrain=None, plant=None,
@@ -231,6 +249,10 @@ def run_trial(trial: Trial) -> dict:
     if ov:
         rec["overrides"] = ov
     walk = functools.partial(_walk, overrides=ov)  # every controller of the trial with the overrides
+    if trial.get("noise") == "realistic":  # a sampled check (trials' `samples`)
+        from legato.robots import load_robot
+
+        walk = functools.partial(walk, noise=SensorNoise.realistic(load_robot(r)[0]))
     t0 = time.perf_counter()
     if c == "fast" and trial.get("top"):
         from legato.locomotion import envelope
@@ -338,12 +360,12 @@ def _error_record(trial, error: str) -> dict:
 
 
 def run_battery(robots, stacks, quick: bool = False, workers: int | None = None, checks=None, progress=None,
-                ray: str | None = None, overrides: dict | None = None) -> dict:
+                ray: str | None = None, overrides: dict | None = None, samples: int = 1) -> dict:
     """Every trial for every robot and stack, in `workers` processes or as Ray tasks (`ray`:
     "local", "auto" or an address, see legato.parallel). `overrides`: LocomotionParameters
     fields every controller is built with (e.g. {"torque_limits": True}), checked here first.
-    Returns {"results": [...], "wall_s", "workers", "quick", "overrides"}; `progress(done,
-    total, record)` after each trial."""
+    `samples`: see trials(). Returns {"results": [...], "wall_s", "workers", "quick",
+    "overrides", "samples"}; `progress(done, total, record)` after each trial."""
     from legato.locomotion import make_locomotion
     from legato.parallel import run_unordered
 
@@ -351,7 +373,7 @@ def run_battery(robots, stacks, quick: bool = False, workers: int | None = None,
     for r in robots:  # an unknown key or a wrong type fails before any trial runs
         make_locomotion(r, **overrides)
     jobs = [dataclasses.replace(t, overrides=tuple(sorted(overrides.items())))
-            for r in robots for s in stacks for t in trials(r, s, quick, checks)]
+            for r in robots for s in stacks for t in trials(r, s, quick, checks, samples=samples)]
     workers = workers or mp.cpu_count()
     t0 = time.perf_counter()
     results = []
@@ -361,7 +383,7 @@ def run_battery(robots, stacks, quick: bool = False, workers: int | None = None,
             progress(len(results), len(jobs), rec)
     results.sort(key=lambda x: (x["robot"], x["stack"], list(CHECKS).index(x["check"]), json.dumps(x["params"], sort_keys=True), x["seed"]))
     return {"results": results, "wall_s": round(time.perf_counter() - t0, 1), "workers": workers, "quick": quick,
-            "overrides": overrides}
+            "overrides": overrides, "samples": samples}
 
 
 def _describe(recs) -> str:
@@ -387,14 +409,34 @@ def _describe(recs) -> str:
         at = ", ".join(f"{r['fall_time_s']:.0f} s" for r in fell if r.get("fall_time_s") is not None)
         return f"{len(fell)} of {len(recs)} fall" + (f" (walking, at {at})" if at else "")
     if c == "delay":
+        if len(recs) > 1:  # sampled: one bisection per seed
+            m = [r["margin"] for r in recs]
+            need = min(3, recs[0]["params"]["max_ms"])
+            return (f"walks at {need} ms in {sum(r['ok'] for r in recs)} of {len(recs)} "
+                    f"(largest survived {min(m)} to {max(m)} ms)")
         return f"walks at {recs[0]['margin']} ms" + (" (none)" if recs[0]["margin"] == 0 else "")
     if c == "friction":
+        if len(recs) > 1:
+            v = [r["mean_vx"] for r in recs]
+            return f"{sum(not r['ok'] for r in recs)} of {len(recs)} fall (mean vx {min(v):.2f} to {max(v):.2f} m/s)"
         r = recs[0]
         return f"{'walks' if r['ok'] else 'falls'} (mean vx {r['mean_vx']:.2f} m/s)"
     if c in ("payload", "noise", "slope", "downhill", "steps"):
         key = {"payload": "fraction", "noise": "scale", "slope": "angle", "downhill": "angle", "steps": "height"}[c]
         unit = {"payload": " of the mass", "noise": "x", "slope": " deg", "downhill": " deg", "steps": " m"}[c]
-        return ", ".join(f"{r['params'][key]:g}{unit}: {'ok' if r['ok'] else 'STALLS' if r.get('stalled') else 'FALLS'}" for r in recs)
+        groups: dict = {}
+        for r in recs:
+            groups.setdefault(r["params"][key], []).append(r)
+        cells = []
+        for value, g in groups.items():
+            if len(g) == 1:
+                r = g[0]
+                cells.append(f"{value:g}{unit}: {'ok' if r['ok'] else 'STALLS' if r.get('stalled') else 'FALLS'}")
+            else:  # sampled: a rate
+                fell = sum(not r["ok"] and not r.get("stalled") for r in g)
+                stalled = sum(bool(r.get("stalled")) for r in g)
+                cells.append(f"{value:g}{unit}: {fell} of {len(g)} fall" + (f", {stalled} stall" if stalled else ""))
+        return ", ".join(cells)
     return f"{falls} of {len(recs)} fall"
 
 
