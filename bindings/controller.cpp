@@ -97,6 +97,7 @@ void bind_controller(nb::module_& m) {
       .def_rw("step_reflex_max_phase", &P::step_reflex_max_phase)
       .def_rw("torque_limits_release_error", &P::torque_limits_release_error)
       .def_rw("torque_limits_release_time", &P::torque_limits_release_time)
+      .def_rw("torque_limits_release_confirm_time", &P::torque_limits_release_confirm_time)
       .def_rw("torque_limits_speed", &P::torque_limits_speed)
       .def_rw("torque_limits_saturation", &P::torque_limits_saturation)
       .def_rw("torque_limits_saturation_time", &P::torque_limits_saturation_time)

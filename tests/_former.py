@@ -12,3 +12,9 @@ def hyq_trot_08():
     gaits = {name: dict(spec) for name, spec in p.gaits.items()}
     gaits["trot"]["cycle_time"] = 0.8
     return dataclasses.replace(p, gaits=gaits)
+
+
+#: The torque limits' release on the first tick of a large odometry error (confirmed over 0.05 s
+#: since 2026-12-24: README, "A release is confirmed over 0.05 s"): older reproducers' falls and
+#: contrasts were measured with it.
+RELEASE_UNCONFIRMED = {"torque_limits_release_confirm_time": 0.0}

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import legato
-from _former import hyq_trot_08
+from _former import RELEASE_UNCONFIRMED, hyq_trot_08
 from legato import errors
 from legato.eval.robustness import switch_commands
 from legato.robots import load_profile
@@ -287,9 +287,10 @@ def test_torque_limits_are_released_after_a_push_and_only_then():
     for kick in (False, True):
         ctrl = make_locomotion("hyq", torque_limits=True, torque_limits_release_error=0.5,
                                torque_limits_release_time=0.5)
-        # 0.8 m/s: the 0.6 s trot (0.8 s before 2026-12-24) caught a kick of 0.6 m/s without the
-        # odometry's error reaching 0.5 m/s.
-        pushes = [Disturbance(t=2.0, velocity=(0.0, 0.8, 0.0))] if kick else []
+        # 1.0 m/s: the 0.6 s trot (0.8 s before 2026-12-24) caught a kick of 0.6 m/s without the
+        # odometry's error reaching 0.5 m/s, and one of 0.8 m/s with it above 0.5 m/s for less
+        # than torque_limits_release_confirm_time (0.05 s since 2026-12-24).
+        pushes = [Disturbance(t=2.0, velocity=(0.0, 1.0, 0.0))] if kick else []
 
         def hook(s, k, kick=kick):
             if k == 9000:  # 2 s before the end
@@ -308,6 +309,36 @@ def test_torque_limits_are_released_after_a_push_and_only_then():
         make_locomotion("hyq", torque_limits_release_error=-0.1)
 
 
+def test_a_touchdown_spike_in_the_odometry_does_not_release_the_limits():
+    """torque_limits_release_confirm_time: HyQ with +75 % payload unknown to the controller, trot
+    0.3 m/s, realistic sensor noise, seed 7008 (a run of `legato robustness --samples 10`, S1).
+    At 1.6 s of walking a support exchange puts a 35 ms spike of 1.7 m/s into the leg odometry
+    (the trunk moves at 0.35 m/s); released on the spike's first tick, the limits left the loaded
+    trot's output clipped and its height collapsed (the supervisor trips). Confirmed over the
+    default 0.05 s, the spike releases nothing and the trot walks its 20 s."""
+    from legato.locomotion import make_locomotion
+    from legato.robots import load_robot
+    from legato.sim.plant import PlantOptions
+    from legato.sim.sensors import SensorNoise
+
+    model = load_robot("hyq")[0]
+    plant = PlantOptions(payload_kg=round(0.75 * model.total_mass, 2))
+    trot = CommandSchedule([CommandPoint(t=0.0, gait="trot", walk=True, vx=0.3)])
+    runs = {}
+    for confirm in (0.0, None):
+        ctrl = make_locomotion("hyq", **({} if confirm is None else {"torque_limits_release_confirm_time": confirm}))
+        log = Simulation("hyq", ctrl, seed=7008, noise=SensorNoise.realistic(model), plant=plant).run(20.0, trot)
+        runs[confirm] = (log.summary, ctrl.released_ticks)
+    (first, first_released), (confirmed, confirmed_released) = runs[0.0], runs[None]
+    assert make_locomotion("hyq").parameters.torque_limits_release_confirm_time == 0.05
+    assert first["fell"] or first["safe_mode"] is not None, first
+    assert first_released > 0
+    assert not confirmed["fell"] and confirmed["safe_mode"] is None, confirmed
+    assert confirmed_released == 0
+    with pytest.raises(errors.InvalidParameterError, match="torque_limits_release_confirm_time"):
+        make_locomotion("hyq", torque_limits_release_confirm_time=-0.01)
+
+
 @pytest.mark.parametrize(("seed", "stack", "old_fall_s"), [(43, "S3", 7.0), (47, "S1", 10.7)])
 def test_lift_offs_follow_the_schedule_through_fast_command_changes(seed, stack, old_fall_s):
     """The long run's quickest falls with the former lift-off wait (0.1 s until the staying legs
@@ -316,7 +347,8 @@ def test_lift_offs_follow_the_schedule_through_fast_command_changes(seed, stack,
     stance legs reached their end stops and HyQ fell (seed 43, S3) or the supervisor tripped on
     the trunk's height (seed 47, S1). With HyQ's profile (no wait, as in the paper) both walk.
     ANYmal C keeps the wait (slippery floors). With the trot's 0.8 s cycle of the time (0.6 s
-    since, on which both walk either way)."""
+    since, on which both walk either way) and the torque limits' release on the first tick (with
+    the release confirmed over 0.05 s, since 2026-12-24, the former wait walks seed 47 too)."""
     from legato.eval.robustness import _fall_time, _fell, long_commands
     from legato.locomotion import make_locomotion
     from legato.robots import load_robot
@@ -330,7 +362,8 @@ def test_lift_offs_follow_the_schedule_through_fast_command_changes(seed, stack,
     for wait in (0.0, 0.1):
         # The wait with the lift-off rule of its time: since a late leg keeps its turn (README, "A
         # late leg keeps its turn") the wait walks these two runs too.
-        ctrl = make_locomotion(hyq_trot_08(), stack=stack, liftoff_support_wait=wait, liftoff_queue_in_swing=wait == 0.0)
+        ctrl = make_locomotion(hyq_trot_08(), stack=stack, liftoff_support_wait=wait, liftoff_queue_in_swing=wait == 0.0,
+                               **RELEASE_UNCONFIRMED)
         logs[wait] = Simulation("hyq", ctrl, seed=seed, noise=noise).run(old_fall_s + 4.0, CommandSchedule(cmds))
     assert _fell(logs[0.1]), "the former wait no longer fails here: the test lost its reproducer"
     assert abs(_fall_time(logs[0.1]) - old_fall_s) < 1.0, _fall_time(logs[0.1])

@@ -511,7 +511,9 @@ void LocomotionController::apply_torques() {
   if (torque_limits_) {
     const bool walking = mode_ == LocomotionMode::Walking;
     if (params_.torque_limits_release_error > 0.0) {
-      if (walking && velocity_error_ > params_.torque_limits_release_error) {
+      const bool large = walking && velocity_error_ > params_.torque_limits_release_error;
+      release_error_time_ = large ? release_error_time_ + params_.dt : 0.0;
+      if (large && release_error_time_ >= params_.torque_limits_release_confirm_time - 1e-9) {
         release_left_ = params_.torque_limits_release_time;
       } else {
         release_left_ = std::max(0.0, release_left_ - params_.dt);

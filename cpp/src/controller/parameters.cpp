@@ -89,6 +89,7 @@ void LocomotionParameters::validate(int n, int n_feet) const {
   }
   detail::check_non_negative(torque_limits_release_error, "LocomotionParameters.torque_limits_release_error", "m/s");
   detail::check_positive(torque_limits_release_time, "LocomotionParameters.torque_limits_release_time");
+  detail::check_non_negative(torque_limits_release_confirm_time, "LocomotionParameters.torque_limits_release_confirm_time", "s");
   if (!(max_command_lateral_speed > 0.0)) {
     throw InvalidParameterError("LocomotionParameters.max_command_lateral_speed must be > 0 m/s (infinity: no bound), got " +
                                 std::to_string(max_command_lateral_speed));

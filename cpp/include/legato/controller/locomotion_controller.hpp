@@ -230,6 +230,7 @@ class LocomotionController : private LegTransitionHandler {
   Eigen::Vector2d velocity_error_mean_ = Eigen::Vector2d::Zero();  ///< foothold feedback's, in H
   double velocity_error_ = 0.0;   ///< |odometry - shaped twist| in H while walking [m/s]
   double release_left_ = 0.0;     ///< torque limits released for this long still [s]
+  double release_error_time_ = 0.0;  ///< how long the error has been above the release's [s]
   bool released_ = false;
   bool speed_limited_ = false;    ///< torque_limits_speed reached (the limits engaged)
   bool saturation_limited_ = false;  ///< torque_limits_saturation reached (the limits engaged)

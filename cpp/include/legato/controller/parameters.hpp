@@ -127,6 +127,12 @@ struct LocomotionParameters {
   /// (README, Robustness). 0: never released.
   double torque_limits_release_error = 0.0;
   double torque_limits_release_time = 1.0;  ///< [s] how long a release lasts after the last large error
+  /// [s] The error must stay above torque_limits_release_error this long before a release: the
+  /// odometry's error at a support exchange is brief, a push's lasts. HyQ with +75 % payload
+  /// (trot 0.3 m/s, realistic noise): a touch-down put a 35 ms, 1.7 m/s spike into the odometry,
+  /// the release clipped the loaded trot and its height collapsed (5 of 80 runs fell; 0 of 80
+  /// with 0.05 s, kicks unchanged). 0: released on the first tick.
+  double torque_limits_release_confirm_time = 0.05;
   /// [m/s] Without torque_limits: the effort limits become a constraint of every level while the
   /// twist in use is this fast (|v_xy| + |yaw rate| r_hip; off again below 0.9 of it), clipped
   /// below. A fast trot clipped at the limits falls (HyQ at 1.0 m/s: 28 of 36 settings fell; with
